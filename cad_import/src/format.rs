@@ -15,6 +15,8 @@ pub enum Format {
     Simscape,
     /// The project's own `*.robot.toml`.
     RobotToml,
+    /// A robot built into Lagrange (`builtin:NAME`), with its one-line description.
+    Builtin(&'static str),
     /// A format Lagrange recognises but does not read.
     Unsupported(&'static str),
 }
@@ -27,6 +29,7 @@ impl Format {
             Format::Xacro => "URDF (xacro)",
             Format::Simscape => "Simscape Multibody XML",
             Format::RobotToml => "robot.toml",
+            Format::Builtin(_) => "a built-in robot",
             Format::Unsupported(what) => what,
         }
     }

@@ -10,7 +10,7 @@
 //!
 //! | format | reader |
 //! |---|---|
-//! | any of these, told by the root element | [`load`], [`parse_str`] |
+//! | any of these, told by the root element, as one [`Description`] | [`load`], [`parse_str`] |
 //! | URDF | [`urdf::load`], [`urdf::parse_str`] |
 //! | xacro (expanded to URDF) | [`urdf::load`], [`xacro::expand_file`] |
 //! | Simscape Multibody / SimMechanics XML, both generations | [`simscape::load`], [`simscape::parse_str`] |
@@ -44,12 +44,16 @@
 #![warn(missing_docs)]
 
 pub mod check;
+mod description;
 pub mod error;
 pub mod format;
 mod geometry;
 mod load;
 mod material;
 pub mod mesh;
+mod model_folder;
+mod package;
+mod read_xml;
 pub mod report;
 mod robot;
 pub mod robot_toml;
@@ -62,7 +66,8 @@ pub mod xml_document;
 
 pub use error::{ImportError, Location};
 pub use geometry::{Geometry, LinkGeometry};
-pub use load::{Loaded, load, parse_str};
+pub use description::{Description, GeometryRole, MeshReference};
+pub use load::{load, parse_str};
 pub use material::Material;
 pub use report::{ImportReport, Warning, WarningKind};
 pub use robot::Robot;

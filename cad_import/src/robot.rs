@@ -22,6 +22,19 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// `model` without geometry, materials, transmissions or warnings (a robot built in
+    /// code).
+    pub fn bare(model: lagrange::Model) -> Self {
+        Self {
+            model,
+            visuals: Vec::new(),
+            collisions: Vec::new(),
+            materials: Vec::new(),
+            transmissions: Vec::new(),
+            report: ImportReport::default(),
+        }
+    }
+
     /// The material called `name`, if one is declared.
     pub fn material(&self, name: &str) -> Option<&Material> {
         self.materials.iter().find(|m| m.name == name)

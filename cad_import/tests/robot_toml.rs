@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 use lagrange::{Data, crba, gravity_vector};
 use lagrange_cad::WarningKind;
-use lagrange_cad::robot_toml::{self, RobotDescription};
+use lagrange_cad::Description;
+use lagrange_cad::robot_toml;
 use lagrange_cad::urdf::UrdfOptions;
 use nalgebra::{DVector, Vector3};
 
@@ -13,7 +14,7 @@ fn sample() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets/rr_arm.robot.toml")
 }
 
-fn parse(text: &str) -> RobotDescription {
+fn parse(text: &str) -> Description {
     robot_toml::parse_str(text, Path::new("/nowhere/r.robot.toml"), &UrdfOptions::default())
         .unwrap_or_else(|e| panic!("{e}"))
 }
@@ -141,7 +142,7 @@ fn a_urdf_source_with_transmissions_and_overriding_actuators() {
     let d = robot_toml::load(&toml, &UrdfOptions::default()).unwrap();
     let model = &d.robot.model;
     assert_eq!(d.name, "two_geared");
-    assert_eq!(model.name(), "two");
+    assert_eq!(model.name(), "two_geared", "the model takes the robot.toml's name");
     assert_eq!(model.gravity(), Vector3::new(0.0, 0.0, -9.80665));
     // j1 keeps the transmission's 50 and gains a rotor; j2's ratio is replaced, with a warning.
     assert_eq!(model.joints()[0].actuator.gear_ratio, 50.0);

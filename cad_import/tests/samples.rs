@@ -1,61 +1,61 @@
-//! The URDFs of the shared CAD samples (`/work/shared/cad_samples/urdf_*`, not
-//! copied: see its README.md) import with warnings or fail with a located error;
-//! none panics. Skipped when the folder is absent.
+//! The URDFs and xacros of the CAD samples: every file has a row saying whether it
+//! imports (and with how many moving joints) or is refused (and with which located
+//! error). A file without a row, or a row whose file is missing from a present
+//! collection, fails the test; files not kept in the repository are skipped with a
+//! `SKIPPED:` note when the collection is absent.
 
-use std::path::{Path, PathBuf};
+mod common;
 
 use lagrange_cad::urdf::{UrdfOptions, load};
 use lagrange_cad::{ImportError, WarningKind};
 
-const SAMPLES: &str = "/work/shared/cad_samples";
-
-fn sample(path: &str) -> Option<PathBuf> {
-    let path = Path::new(SAMPLES).join(path);
-    if path.is_file() {
-        Some(path)
-    } else {
-        eprintln!("skipped: {} is absent", path.display());
-        None
-    }
+/// What a sample file gives.
+#[derive(Debug)]
+enum Outcome {
+    /// Imports, with this many moving joints.
+    Imports(usize),
+    /// Refused: not well-formed XML (an expected failure: the file is broken on purpose).
+    RefusedXml,
+    /// Not a robot on its own (a xacro file of materials that only an including file uses).
+    Included,
 }
 
-fn urdf_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for path in entries.flatten().map(|e| e.path()) {
-        if path.is_dir() {
-            urdf_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "urdf" || e == "xacro") {
-            out.push(path);
-        }
-    }
-}
+/// Every URDF and xacro of the `urdf_*` sample folders.
+const SAMPLES: &[(&str, Outcome)] = &[
+    ("urdf_fusion360_basic_robot_mm/urdf/Basic_Robot.xacro", Outcome::Imports(2)),
+    ("urdf_fusion360_basic_robot_mm/urdf/materials.xacro", Outcome::Included),
+    ("urdf_onshape_adjustable_height_arm/robot.urdf", Outcome::Imports(5)),
+    ("urdf_panda_pybullet_placeholder_inertia/urdf/panda.urdf", Outcome::Imports(9)),
+    ("urdf_puma560_handmade_bad/puma560_malformed_xml.urdf", Outcome::RefusedXml),
+    ("urdf_puma560_handmade_bad/puma560_negative_ixx.urdf", Outcome::Imports(6)),
+    ("urdf_sw_exporter_robotic_arm/urdf/Robotic_Arm_URDF.urdf", Outcome::Imports(6)),
+    ("urdf_ur5_classic/urdf/ur5.urdf", Outcome::Imports(6)),
+];
 
 #[test]
-fn no_sample_panics_and_every_error_is_located() {
-    let mut files = Vec::new();
-    let Ok(entries) = std::fs::read_dir(SAMPLES) else {
-        eprintln!("skipped: {SAMPLES} is absent");
-        return;
-    };
-    for entry in entries.flatten() {
-        if entry.file_name().to_string_lossy().starts_with("urdf_") {
-            urdf_files(&entry.path(), &mut files);
-        }
+fn every_sample_urdf_has_its_outcome() {
+    let files = common::sample_files("urdf_", &[".urdf", ".xacro"]);
+    let names: Vec<String> = files.iter().map(|f| common::sample_name(f)).collect();
+    for name in &names {
+        assert!(SAMPLES.iter().any(|(n, _)| n == name), "{name} has no row in SAMPLES");
     }
-    assert!(files.len() >= 7, "{files:?}");
-    for file in files {
-        match load(&file, &UrdfOptions::default()) {
-            Ok(robot) => assert!(robot.model.nv() > 0, "{}", file.display()),
-            Err(e) => assert!(e.location().is_some_and(|l| l.line > 0), "{e}"),
+    for (name, outcome) in SAMPLES {
+        let Some(path) = common::sample(name) else { continue };
+        match (outcome, load(&path, &UrdfOptions::default())) {
+            (Outcome::Imports(dof), Ok(robot)) => assert_eq!(robot.model.nv(), *dof, "{name}"),
+            (Outcome::RefusedXml, Err(e)) => {
+                assert!(matches!(e, ImportError::Xml { .. }), "{name}: {e}");
+                assert!(e.location().is_some_and(|l| l.line > 0), "{name}: {e}");
+            }
+            (Outcome::Included, Err(e)) => assert!(e.to_string().contains("the robot has no link"), "{name}: {e}"),
+            (expected, got) => panic!("{name}: expected {expected:?}, got {:?}", got.map(|r| r.model.nv())),
         }
     }
 }
 
 #[test]
 fn malformed_puma_gives_a_located_xml_error() {
-    let Some(path) = sample("urdf_puma560_handmade_bad/puma560_malformed_xml.urdf") else {
+    let Some(path) = common::sample("urdf_puma560_handmade_bad/puma560_malformed_xml.urdf") else {
         return;
     };
     let e = load(&path, &UrdfOptions::default()).expect_err("not well-formed");
@@ -70,7 +70,7 @@ fn malformed_puma_gives_a_located_xml_error() {
 
 #[test]
 fn negative_ixx_puma_reports_its_defects() {
-    let Some(path) = sample("urdf_puma560_handmade_bad/puma560_negative_ixx.urdf") else {
+    let Some(path) = common::sample("urdf_puma560_handmade_bad/puma560_negative_ixx.urdf") else {
         return;
     };
     let robot = load(&path, &UrdfOptions::default()).expect("imports");
@@ -84,7 +84,7 @@ fn negative_ixx_puma_reports_its_defects() {
 
 #[test]
 fn solidworks_export_reports_inverted_limits_and_guessed_package() {
-    let Some(path) = sample("urdf_sw_exporter_robotic_arm/urdf/Robotic_Arm_URDF.urdf") else {
+    let Some(path) = common::sample("urdf_sw_exporter_robotic_arm/urdf/Robotic_Arm_URDF.urdf") else {
         return;
     };
     let robot = load(&path, &UrdfOptions::default()).expect("imports");
@@ -96,9 +96,7 @@ fn solidworks_export_reports_inverted_limits_and_guessed_package() {
 
 #[test]
 fn ur5_classic_misses_its_visual_meshes_only() {
-    let Some(path) = sample("urdf_ur5_classic/urdf/ur5.urdf") else {
-        return;
-    };
+    let path = common::kept("urdf_ur5_classic/urdf/ur5.urdf");
     let robot = load(&path, &UrdfOptions::default()).expect("imports");
     assert_eq!(robot.model.nv(), 6);
     assert_eq!(robot.report.of_kind(WarningKind::MissingMesh).count(), 7);

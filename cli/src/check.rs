@@ -10,7 +10,7 @@ use lagrange_cad::write::{UrdfWriteOptions, to_urdf};
 use lagrange_cad::{Robot, Warning};
 use serde::Serialize;
 
-use crate::source::{LoadArgs, SourceError, load_robot};
+use crate::source::{self, LoadArgs, SourceError};
 
 /// Options of `lagrange check`.
 #[derive(Args, Clone, Debug)]
@@ -52,8 +52,8 @@ struct JsonReport<'a> {
 
 /// Runs `lagrange check`; `Ok(true)` when the model (repaired, if asked) can be simulated.
 pub fn run(path: &Path, args: &CheckArgs, load: &LoadArgs) -> Result<bool, SourceError> {
-    let (robot, format) = match load_robot(path, load) {
-        Ok(loaded) => loaded,
+    let (robot, format) = match source::load(path, load) {
+        Ok(description) => (description.robot, description.format.name()),
         Err(error) if args.json => {
             let json = serde_json::json!({ "file": path.display().to_string(), "can_simulate": false, "error": error.to_string() });
             println!("{json:#}");

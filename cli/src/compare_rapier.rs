@@ -83,11 +83,11 @@ fn parse_seconds(text: &str) -> Result<f64, String> {
 
 /// Runs `lagrange compare-rapier`; `Ok(false)` when the tolerances are not met.
 pub fn run(model_path: &Path, args: &CompareRapierArgs, load: &LoadArgs) -> Result<bool, CompareRapierError> {
-    let loaded = source::load_model(model_path, load)?;
-    for warning in &loaded.warnings {
+    let loaded = source::load(model_path, load)?;
+    for warning in loaded.warnings() {
         eprintln!("warning: {warning}");
     }
-    let model = &loaded.model;
+    let model = loaded.model();
     let mut options = ValidationOptions::new(model);
     options.duration = args.duration;
     options.smallest_dt = args.dt;

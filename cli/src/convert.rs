@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use lagrange_cad::write::to_robot_toml;
 
 use crate::check::write_urdf;
-use crate::source::{LoadArgs, SourceError, load_robot};
+use crate::source::{self, LoadArgs, SourceError};
 
 /// What `lagrange convert` writes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -33,7 +33,8 @@ pub struct ConvertArgs {
 
 /// Runs `lagrange convert`; prints the import warnings on stderr and the files written.
 pub fn run(path: &Path, args: &ConvertArgs, load: &LoadArgs) -> Result<(), SourceError> {
-    let (robot, format) = load_robot(path, load)?;
+    let description = source::load(path, load)?;
+    let (robot, format) = (description.robot, description.format.name());
     for warning in &robot.report.warnings {
         eprintln!("warning: {warning}");
     }

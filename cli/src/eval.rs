@@ -121,11 +121,11 @@ pub fn run(
     friction: &FrictionArgs,
     load: &LoadArgs,
 ) -> Result<(), EvalError> {
-    let loaded = source::load_model(model_path, load)?;
-    for warning in &loaded.warnings {
+    let loaded = source::load(model_path, load)?;
+    for warning in loaded.warnings() {
         eprintln!("warning: {warning}");
     }
-    let model = &friction.apply(&loaded.model);
+    let model = &friction.apply(loaded.model());
     let urdf_dynamics = urdf_dynamics && !friction.no_friction;
     let path = states_path.display().to_string();
     let text = read_states(states_path).map_err(|source| EvalError::Read { path: path.clone(), source })?;

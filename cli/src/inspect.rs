@@ -7,24 +7,26 @@ use std::path::Path;
 use lagrange::{Actuator, Data, FrameKind, Joint, JointDynamics, JointKind, Model};
 use nalgebra::{DVector, Vector3};
 
-use crate::source::{self, LoadArgs, LoadedModel, Origin, SourceError};
+use lagrange_cad::Description;
+use lagrange_cad::format::Format;
+
+use crate::source::{self, LoadArgs, SourceError};
 
 /// Runs `lagrange inspect`.
 pub fn run(model_path: &Path, load: &LoadArgs) -> Result<(), SourceError> {
-    let loaded = source::load_model(model_path, load)?;
-    let model = &loaded.model;
+    let loaded = source::load(model_path, load)?;
+    let model = loaded.model();
     let mut out = String::new();
     let links = model.frames().iter().filter(|f| f.kind == FrameKind::Link).count();
     let fixed = model.frames().iter().filter(|f| f.kind == FrameKind::FixedJoint).count();
     let _ = writeln!(out, "Robot `{}` from {}", loaded.name, model_path.display());
-    match loaded.origin {
-        Origin::Builtin(description) => {
+    match loaded.format {
+        Format::Builtin(description) => {
             let _ = writeln!(out, "{description}");
         }
-        Origin::File(format) => {
+        format => {
             let _ = writeln!(out, "Format: {}", format.name());
         }
-        Origin::RobotToml => {}
     }
     let _ = writeln!(out, "{} moving joints, {} fixed joints, {} links\n", model.nv(), fixed, links);
     let root = model.frames().iter().position(|f| f.parent.is_none());
@@ -39,7 +41,7 @@ pub fn run(model_path: &Path, load: &LoadArgs) -> Result<(), SourceError> {
     let _ = writeln!(out, "Gravity         {} m/s²", vec3(&model.gravity()));
     write_actuators(&mut out, model);
     write_states(&mut out, &loaded);
-    let warnings = &loaded.warnings;
+    let warnings = loaded.warnings();
     if warnings.is_empty() {
         let _ = writeln!(out, "\nNo warnings.");
     } else {
@@ -142,7 +144,7 @@ fn describe_actuator(joint: &Joint) -> String {
 }
 
 /// The named poses and the default initial state.
-fn write_states(out: &mut String, loaded: &LoadedModel) {
+fn write_states(out: &mut String, loaded: &Description) {
     if !loaded.poses.is_empty() {
         let _ = writeln!(out, "\nPoses (rad or m, joint order):");
         let width = loaded.poses.iter().map(|(n, _)| n.chars().count()).max().unwrap_or(0);

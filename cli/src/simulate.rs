@@ -5,13 +5,14 @@ use std::path::{Path, PathBuf};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use lagrange::simulate::{Command, Integrator, SimState, Simulator};
+use lagrange_cad::Description;
 use nalgebra::DVector;
 
 use crate::command_spec::CommandSchedule;
 use crate::friction_args::FrictionArgs;
 use crate::source::{self, LoadArgs};
 use crate::trajectory::Trajectory;
-use crate::{plot, source::LoadedModel};
+use crate::plot;
 
 /// The integrators on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -82,6 +83,15 @@ pub enum SimulateError {
         /// What is wrong.
         problem: String,
     },
+    /// The robot has no moving joint (a sensor head, a drone body without propellers).
+    #[error(
+        "robot `{name}` has no moving joint: there is nothing to move, so nothing is simulated \
+         (`lagrange inspect` shows its links)"
+    )]
+    NothingToMove {
+        /// The robot's name.
+        name: String,
+    },
     /// The simulator refused a setting or the state became NaN.
     #[error(transparent)]
     Sim(#[from] lagrange::simulate::SimError),
@@ -100,11 +110,14 @@ pub enum SimulateError {
 
 /// Runs `lagrange simulate`.
 pub fn run(model_path: &Path, args: &SimulateArgs, load: &LoadArgs) -> Result<(), SimulateError> {
-    let loaded = source::load_model(model_path, load)?;
-    for warning in &loaded.warnings {
+    let loaded = source::load(model_path, load)?;
+    for warning in loaded.warnings() {
         eprintln!("warning: {warning}");
     }
-    let mut model = args.friction.apply(&loaded.model);
+    if loaded.model().nv() == 0 {
+        return Err(SimulateError::NothingToMove { name: loaded.name.clone() });
+    }
+    let mut model = args.friction.apply(loaded.model());
     if args.no_limits {
         model = model.with_limits_enforced(false);
     }
@@ -164,8 +177,8 @@ fn progress_bar(steps: u64) -> ProgressBar {
 }
 
 /// The initial state from `--initial`, or the model's default.
-fn initial_state(loaded: &LoadedModel, specs: &[String]) -> Result<SimState, SimulateError> {
-    let n = loaded.model.nv();
+fn initial_state(loaded: &Description, specs: &[String]) -> Result<SimState, SimulateError> {
+    let n = loaded.model().nv();
     let mut q = loaded.initial_q.clone();
     let mut qd = loaded.initial_qd.clone();
     for spec in specs {

@@ -6,27 +6,14 @@ mod common;
 
 use std::path::{Path, PathBuf};
 
-use common::{lagrange, root, text};
+use common::{lagrange, text};
 use serde_json::Value;
 
-/// `folder/file` of the samples kept in the repository, or of the full collection
-/// beside the checkout (`$LAGRANGE_CAD_SAMPLES`, default `../shared/cad_samples`);
-/// `None`, with a note, when neither has it.
+/// `folder/file` of the samples kept in the repository or of the full collection
+/// (the workspace's one helper, [`lagrange_test_support::sample`]); `None`, after a
+/// `SKIPPED:` note, when neither has it.
 fn sample(relative: &str) -> Option<String> {
-    let kept = root().join("assets/cad_samples").join(relative);
-    let all = std::env::var_os("LAGRANGE_CAD_SAMPLES")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("../shared/cad_samples"))
-        .join(relative);
-    match [kept, all].into_iter().find(|p| p.exists()) {
-        Some(path) => Some(path.to_string_lossy().into_owned()),
-        None => {
-            eprintln!(
-                "note: CAD sample {relative} skipped: neither in assets/cad_samples nor in the sample collection"
-            );
-            None
-        }
-    }
+    lagrange_test_support::sample(relative).map(|path| path.to_string_lossy().into_owned())
 }
 
 /// Runs `lagrange check FILE extra…`: exit status and stdout + stderr.

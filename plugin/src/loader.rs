@@ -3,21 +3,26 @@
 use std::path::PathBuf;
 
 use bevy::asset::io::Reader;
-use bevy::asset::{AssetLoader, LoadContext};
+use bevy::asset::{AssetLoader, AsyncReadExt, LoadContext};
 use bevy::reflect::TypePath;
 use lagrange_cad::ImportError;
 use lagrange_cad::urdf::UrdfOptions;
+use lagrange_cad::xml_document::DEFAULT_MAX_FILE_SIZE;
 use thiserror::Error;
 
 use crate::RobotAsset;
+use crate::asset;
 
 /// Loads `.urdf`, `.xacro`, Simscape `.xml` and `.robot.toml` files as [`RobotAsset`]s (registered by
 /// [`crate::LagrangePlugin`]). Bevy's file watcher (the `file_watcher` feature) reloads
 /// a robot when its file changes.
 ///
-/// The file's text comes through Bevy's asset reader; what it refers to (mesh files,
-/// a robot.toml's URDF `source`, `package://` folders) is looked up on disk from the
-/// file's place under the default asset folder, as the `lagrange` tool does.
+/// The file comes through Bevy's asset reader, refused over 64 MiB as every reader
+/// refuses a larger file, and is read by [`lagrange_cad::parse_str`] (the format told
+/// by its contents). What it refers to (a robot.toml's `source`, xacro includes,
+/// `package://` folders) is looked up on disk from the file's place under the default
+/// asset folder, with the importer's path rules; the visual meshes it resolved are
+/// then read through the asset reader too, so they reload with the robot.
 #[derive(TypePath)]
 pub struct RobotAssetLoader {
     /// The default asset source's folder on disk.
@@ -66,9 +71,31 @@ impl AssetLoader for RobotAssetLoader {
     ) -> Result<RobotAsset, RobotLoadError> {
         let path = self.root.join(load_context.path().path());
         let mut bytes = Vec::new();
-        reader.read_to_end(&mut bytes).await.map_err(|source| RobotLoadError::Io { path: path.clone(), source })?;
+        let limit = DEFAULT_MAX_FILE_SIZE;
+        let mut limited = AsyncReadExt::take(&mut *reader, limit + 1);
+        AsyncReadExt::read_to_end(&mut limited, &mut bytes).await.map_err(|source| RobotLoadError::Io { path: path.clone(), source })?;
+        if bytes.len() as u64 > limit {
+            return Err(ImportError::TooLarge { path, size: bytes.len() as u64, limit }.into());
+        }
         let text = String::from_utf8(bytes).map_err(|_| RobotLoadError::NotText { path: path.clone() })?;
-        RobotAsset::parse(&text, &path, &UrdfOptions::default())
+        let description = lagrange_cad::parse_str(&text, &path, &UrdfOptions::default())?;
+        asset::log_warnings(&description);
+        let mut files = Vec::new();
+        if cfg!(feature = "render") {
+            let root = std::fs::canonicalize(&self.root).unwrap_or_else(|_| self.root.clone());
+            for (index, file) in asset::visual_mesh_paths(&description) {
+                // Meshes come through the asset reader too (so they reload with the
+                // robot): only those under the asset folder have an asset path.
+                let bytes = match file.strip_prefix(&root) {
+                    Ok(asset_path) => {
+                        load_context.read_asset_bytes(asset_path.to_path_buf()).await.map_err(|e| e.to_string())
+                    }
+                    Err(_) => Err(format!("outside the asset folder {}", root.display())),
+                };
+                files.push((index, file, bytes));
+            }
+        }
+        Ok(RobotAsset::with_mesh_files(description, files))
     }
 
     fn extensions(&self) -> &[&str] {

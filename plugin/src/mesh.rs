@@ -4,9 +4,7 @@
 use std::path::Path;
 
 use bevy::asset::RenderAssetUsages;
-use bevy::log::warn;
 use bevy::mesh::{Indices, Mesh, PrimitiveTopology};
-use lagrange_cad::{Geometry, LinkGeometry};
 
 /// One part of a mesh file: triangles in the visual's frame, \[m\], the URDF `scale`
 /// applied.
@@ -32,35 +30,23 @@ impl TriangleMesh {
     }
 }
 
-/// The meshes of every visual (empty for primitives and unreadable files, which are
-/// logged).
-pub(crate) fn visual_meshes(visuals: &[LinkGeometry]) -> Vec<Vec<TriangleMesh>> {
-    visuals
-        .iter()
-        .map(|visual| match &visual.geometry {
-            Geometry::Mesh { resolved: Some(path), scale, .. } => {
-                let scale = [scale.x as f32, scale.y as f32, scale.z as f32];
-                read(path, scale).unwrap_or_else(|e| {
-                    warn!(
-                        "link `{}`: cannot read the mesh {}: {e}; the visual is left out",
-                        visual.link,
-                        path.display()
-                    );
-                    Vec::new()
-                })
-            }
-            // A mesh the import did not find was reported in its warnings.
-            _ => Vec::new(),
-        })
-        .collect()
-}
-
-/// Reads a mesh file: each part scaled by `scale`, with flat normals for STL (whose
+/// Reads a mesh file's `bytes` (`path` names it and its extension the format: STL,
+/// OBJ or Collada DAE): each part scaled by `scale`, with flat normals for STL (whose
 /// triangles share no vertices) and the file's normals, or smooth ones computed when
 /// it has none, otherwise.
-pub(crate) fn read(path: &Path, scale: [f32; 3]) -> std::io::Result<Vec<TriangleMesh>> {
-    let scene = mesh_loader::Loader::default().load(path)?;
-    let is_stl = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("stl"));
+pub(crate) fn parse(bytes: &[u8], path: &Path, scale: [f32; 3]) -> std::io::Result<Vec<TriangleMesh>> {
+    let loader = mesh_loader::Loader::default();
+    let extension = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+    let scene = match extension.as_str() {
+        "stl" => loader.load_stl_from_slice(bytes, path)?,
+        "obj" => loader.load_obj_from_slice(bytes, path)?,
+        "dae" => loader.load_collada_from_slice(bytes, path)?,
+        other => {
+            let problem = format!("`.{other}` is not a mesh format the plugin reads (STL, OBJ, DAE)");
+            return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, problem));
+        }
+    };
+    let is_stl = extension == "stl";
     let parts = scene.meshes.iter().enumerate().map(|(i, part)| {
         let color = scene.materials.get(i).and_then(|m| m.color.diffuse);
         let mut mesh = if is_stl { flat(&part.vertices, &part.faces) } else { shared(part) };

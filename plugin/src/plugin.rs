@@ -12,12 +12,12 @@ use crate::guard::report_failures;
 use crate::spawn::{despawn_changed, resolve_builtins, spawn_robots};
 use crate::step::{apply_inputs, step_robots};
 use crate::writeback::{write_joint_states, write_link_transforms};
-use crate::{LagrangeSystems, RobotAsset, RobotAssetLoader, RobotDiverged};
+use crate::{LagrangeSystems, RobotAsset, RobotAssetLoader, RobotDiverged, RobotSpawnFailed};
 
 /// Simulates robots with Lagrange in a Bevy app.
 ///
 /// Registers [`RobotAsset`] and its loader (`.urdf`, `.robot.toml`), the
-/// [`RobotDiverged`] message and the [`LagrangeSettings`] resource, and runs
+/// [`RobotDiverged`] and [`RobotSpawnFailed`] messages and the [`LagrangeSettings`] resource, and runs
 /// [`LagrangeSystems::Prepare`], [`LagrangeSystems::Step`] and
 /// [`LagrangeSystems::Writeback`] in that order in its schedule ([`FixedUpdate`] by
 /// default). Each run of the schedule is one step of `Time<Fixed>::timestep()`, made of
@@ -97,6 +97,7 @@ impl Plugin for LagrangePlugin {
         app.init_asset::<RobotAsset>()
             .register_asset_loader(RobotAssetLoader { root })
             .add_message::<RobotDiverged>()
+            .add_message::<RobotSpawnFailed>()
             .insert_resource(LagrangeSettings { substeps: self.substeps, integrator: self.integrator })
             .configure_sets(
                 self.schedule,

@@ -7,7 +7,7 @@ use bevy::asset::{AssetEvent, AssetId, AssetServer, Assets, Handle};
 use bevy::ecs::component::Component;
 use bevy::ecs::entity::Entity;
 use bevy::ecs::hierarchy::ChildOf;
-use bevy::ecs::message::MessageReader;
+use bevy::ecs::message::{Message, MessageReader, MessageWriter};
 use bevy::ecs::name::Name;
 use bevy::ecs::query::Without;
 use bevy::ecs::system::{Commands, Local, Query, Res, ResMut};
@@ -33,6 +33,32 @@ pub(crate) struct SpawnFailed {
     asset: Option<AssetId<RobotAsset>>,
 }
 
+/// Sent (as a Bevy message: read it with `MessageReader<RobotSpawnFailed>`) once when a
+/// robot cannot be spawned: an unknown built-in, an asset that failed to load (the
+/// import error, with file, line and column), or a model the simulator refuses. The
+/// same text is logged as an error.
+#[derive(Message, Clone, Debug, PartialEq)]
+pub struct RobotSpawnFailed {
+    /// The robot entity.
+    pub robot: Entity,
+    /// Why it was not spawned.
+    pub message: String,
+}
+
+/// Logs and reports a robot that cannot be spawned, and marks it so that it is not
+/// tried again until its handle or asset changes.
+fn spawn_failed(
+    commands: &mut Commands,
+    out: &mut MessageWriter<RobotSpawnFailed>,
+    robot: Entity,
+    asset: Option<AssetId<RobotAsset>>,
+    message: String,
+) {
+    error!("{message}");
+    commands.entity(robot).insert(SpawnFailed { asset });
+    out.write(RobotSpawnFailed { robot, message });
+}
+
 /// Built-in robots without their asset handle yet.
 type Unresolved = (Without<Robot>, Without<SpawnFailed>);
 
@@ -45,6 +71,7 @@ pub(crate) fn resolve_builtins(
     robots: Query<(Entity, &BuiltinRobot), Unresolved>,
     mut assets: ResMut<Assets<RobotAsset>>,
     mut known: Local<HashMap<String, Handle<RobotAsset>>>,
+    mut failed: MessageWriter<RobotSpawnFailed>,
 ) {
     for (entity, BuiltinRobot(name)) in &robots {
         let handle = match known.get(name) {
@@ -53,8 +80,9 @@ pub(crate) fn resolve_builtins(
                 Some(asset) => known.entry(name.clone()).or_insert(assets.add(asset)).clone(),
                 None => {
                     let names = lagrange::robots::names().join(", ");
-                    error!("BuiltinRobot(\"{name}\") on {entity}: no such built-in robot; expected one of {names}");
-                    commands.entity(entity).insert(SpawnFailed { asset: None });
+                    let message =
+                        format!("BuiltinRobot(\"{name}\") on {entity}: no such built-in robot; expected one of {names}");
+                    spawn_failed(&mut commands, &mut failed, entity, None, message);
                     continue;
                 }
             },
@@ -73,6 +101,7 @@ pub(crate) fn spawn_robots(
     server: Res<AssetServer>,
     settings: Res<LagrangeSettings>,
     time: Res<Time<Fixed>>,
+    mut failed: MessageWriter<RobotSpawnFailed>,
     #[cfg(feature = "render")] mut visuals: VisualAssets,
 ) {
     let substeps = settings.substeps.max(1);
@@ -80,12 +109,12 @@ pub(crate) fn spawn_robots(
     for (entity, Robot(handle), joints) in &robots {
         let Some(asset) = assets.get(handle) else {
             if let bevy::asset::LoadState::Failed(e) = server.load_state(handle) {
-                error!("robot {entity}: its asset failed to load: {e}");
-                commands.entity(entity).insert(SpawnFailed { asset: Some(handle.id()) });
+                let message = format!("robot {entity}: its asset failed to load: {e}");
+                spawn_failed(&mut commands, &mut failed, entity, Some(handle.id()), message);
             }
             continue;
         };
-        let n = asset.model.nv();
+        let n = asset.model().nv();
         let state = match joints {
             Some(j) if j.q.len() == n && j.qd.len() == n => {
                 let mut state = SimState::at_rest(DVector::from_column_slice(&j.q));
@@ -93,16 +122,16 @@ pub(crate) fn spawn_robots(
                 state
             }
             _ => {
-                let mut state = SimState::at_rest(asset.initial_q.clone());
-                state.qd.copy_from(&asset.initial_qd);
+                let mut state = SimState::at_rest(asset.description.initial_q.clone());
+                state.qd.copy_from(&asset.description.initial_qd);
                 state
             }
         };
-        let sim = match RobotSimulation::new(handle.id(), asset.model.clone(), settings.integrator, dt, state) {
+        let sim = match RobotSimulation::new(handle.id(), asset.model().clone(), settings.integrator, dt, state) {
             Ok(sim) => sim,
             Err(e) => {
-                error!("robot `{}` ({entity}): cannot be simulated: {e}", asset.name);
-                commands.entity(entity).insert(SpawnFailed { asset: Some(handle.id()) });
+                let message = format!("robot `{}` ({entity}): cannot be simulated: {e}", asset.name());
+                spawn_failed(&mut commands, &mut failed, entity, Some(handle.id()), message);
                 continue;
             }
         };
@@ -110,15 +139,15 @@ pub(crate) fn spawn_robots(
             .spawn((
                 ChildOf(entity),
                 RobotRoot { robot: entity },
-                Transform::from_rotation(up_rotation(&asset.model.gravity())),
-                Name::new(format!("{} root", asset.name)),
+                Transform::from_rotation(up_rotation(&asset.model().gravity())),
+                Name::new(format!("{} root", asset.name())),
             ))
             .id();
         #[cfg_attr(not(feature = "render"), allow(unused_variables))]
-        let links: Vec<Entity> = (0..asset.model.n_bodies())
+        let links: Vec<Entity> = (0..asset.model().n_bodies())
             .map(|body| {
                 let pose = sim.body_pose(body).map(to_bevy).unwrap_or_default();
-                let name = Name::new(asset.model.body_name(body).to_string());
+                let name = Name::new(asset.model().body_name(body).to_string());
                 commands.spawn((ChildOf(root), RobotLink { robot: entity, body }, pose, name)).id()
             })
             .collect();

@@ -96,18 +96,18 @@ fn prepare(
     materials: &mut Assets<StandardMaterial>,
     asset: &RobotAsset,
 ) -> Vec<Prepared> {
-    if asset.robot.visuals.is_empty() {
-        return skeleton(&asset.model).iter().map(|piece| prepare_piece(cache, meshes, materials, piece)).collect();
+    if asset.description.robot.visuals.is_empty() {
+        return skeleton(asset.model()).iter().map(|piece| prepare_piece(cache, meshes, materials, piece)).collect();
     }
     let mut out = Vec::new();
-    for (i, visual) in asset.robot.visuals.iter().enumerate() {
-        let Some(frame) = asset.model.frame_id(&visual.link).map(|f| &asset.model.frames()[f]) else {
-            warn!("robot `{}`: no link `{}` for a visual; left out", asset.name, visual.link);
+    for (i, visual) in asset.description.robot.visuals.iter().enumerate() {
+        let Some(frame) = asset.model().frame_id(&visual.link).map(|f| &asset.model().frames()[f]) else {
+            warn!("robot `{}`: no link `{}` for a visual; left out", asset.name(), visual.link);
             continue;
         };
         let body = frame.body;
         let transform = to_bevy(&frame.x_body_frame.compose(&visual.origin));
-        let declared = visual.material.as_deref().and_then(|m| asset.robot.material(m)).and_then(|m| m.color);
+        let declared = visual.material.as_deref().and_then(|m| asset.description.robot.material(m)).and_then(|m| m.color);
         let declared = declared.map(|c| c.map(|x| x as f32));
         let mut shape = |mesh: Mesh, transform: Transform, color: [f32; 4]| Prepared {
             body,

@@ -50,7 +50,6 @@
 
 mod actuators;
 mod checks;
-mod description;
 mod dh;
 mod document;
 mod initial;
@@ -61,19 +60,18 @@ use std::path::Path;
 
 use nalgebra::Vector3;
 
-pub use description::RobotDescription;
-
 use self::document::{Document, Step};
 use self::raw::RawDescription;
 use crate::urdf::UrdfOptions;
-use crate::{ImportError, ImportReport, Robot};
+use crate::format::Format;
+use crate::{Description, ImportError, ImportReport, Robot};
 
 /// Reads the robot.toml file at `path`. A URDF `source` is read with `options`
 /// (its `package_paths`; the file's `gravity`, if given, replaces the options').
 ///
 /// Errors: [`ImportError::Io`] if the file cannot be read, otherwise as
 /// [`parse_str`].
-pub fn load(path: &Path, options: &UrdfOptions) -> Result<RobotDescription, ImportError> {
+pub fn load(path: &Path, options: &UrdfOptions) -> Result<Description, ImportError> {
     let text = crate::xml_document::read_text(path, crate::xml_document::DEFAULT_MAX_FILE_SIZE)?;
     parse_str(&text, path, options)
 }
@@ -89,7 +87,7 @@ pub fn load(path: &Path, options: &UrdfOptions) -> Result<RobotDescription, Impo
 /// `[[dh]]` ([`ImportError::ModelSource`]), a robot.toml as `source`
 /// ([`ImportError::BadValue`]), a tree the builder refuses
 /// ([`ImportError::Build`]), and the `source` file's own errors.
-pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<RobotDescription, ImportError> {
+pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Description, ImportError> {
     let doc = Document::parse(text, file)?;
     let raw: RawDescription = doc.deserialize()?;
     let gravity = match &raw.gravity {
@@ -111,14 +109,7 @@ pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Robot
         (None, false) => {
             let mut report = ImportReport::default();
             let model = dh::model(&doc, &raw.name, raw.dh_convention, &raw.dh, gravity, &mut report)?;
-            Robot {
-                model,
-                visuals: Vec::new(),
-                collisions: Vec::new(),
-                materials: Vec::new(),
-                transmissions: Vec::new(),
-                report,
-            }
+            Robot { report, ..Robot::bare(model) }
         }
         (Some(_), false) => {
             return Err(ImportError::ModelSource {
@@ -133,7 +124,15 @@ pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Robot
             });
         }
     };
-    robot.model = actuators::apply(&doc, &raw.actuators, &robot.model, &robot.transmissions, &mut robot.report)?;
+    let model = actuators::apply(&doc, &raw.actuators, &robot.model, &robot.transmissions, &mut robot.report)?;
+    robot.model = model.with_name(&raw.name);
     let states = initial::states(&doc, &raw.poses, raw.initial.as_ref(), robot.model.nv())?;
-    Ok(RobotDescription { name: raw.name, robot, poses: states.poses, initial_q: states.q, initial_qd: states.qd })
+    Ok(Description {
+        name: raw.name,
+        format: Format::RobotToml,
+        robot,
+        poses: states.poses,
+        initial_q: states.q,
+        initial_qd: states.qd,
+    })
 }

@@ -5,10 +5,10 @@ use std::path::Path;
 use super::checks::bad_value;
 use super::document::{Document, Step};
 use crate::urdf::UrdfOptions;
-use crate::{ImportError, Robot};
+use crate::{ImportError, Robot, read_xml};
 
 /// Reads the file `source` names, relative to the folder of `file` (the robot.toml),
-/// in whichever format it is (URDF, xacro or Simscape XML; see [`crate::load`]), with
+/// in whichever XML format it is (URDF, xacro or Simscape XML), with
 /// `options`. A robot.toml as source is refused (no chains of descriptions).
 pub(crate) fn load(doc: &Document, file: &Path, source: &str, options: &UrdfOptions) -> Result<Robot, ImportError> {
     let path = file.parent().unwrap_or(Path::new("")).join(source);
@@ -18,5 +18,5 @@ pub(crate) fn load(doc: &Document, file: &Path, source: &str, options: &UrdfOpti
         let expected = "a URDF, xacro or Simscape XML file, relative to this file".to_string();
         return Err(bad_value(doc, &at, problem, expected));
     }
-    Ok(crate::load(&path, options)?.robot)
+    Ok(read_xml::load(&path, options)?.robot)
 }

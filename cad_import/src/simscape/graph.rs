@@ -160,7 +160,7 @@ pub(crate) struct Limits {
 /// file's folder as written, then with `\` read as `/` (Windows exports), then by
 /// its file name alone in that folder. `None` if none exists, or if it lies outside
 /// the XML's folder and its parent (a hostile export cannot make the importer read
-/// other files; see [`crate::urdf::paths::inside_model`]).
+/// other files; see [`crate::model_folder::inside_model`]).
 pub(crate) fn locate_mesh(written: &str, xml_file: &Path) -> Option<PathBuf> {
     if written.trim().is_empty() {
         return None;
@@ -171,7 +171,7 @@ pub(crate) fn locate_mesh(written: &str, xml_file: &Path) -> Option<PathBuf> {
     [written.to_string(), slashed, name_only]
         .into_iter()
         .map(|candidate| folder.join(candidate))
-        .find(|p| p.is_file() && crate::urdf::paths::inside_model(p, xml_file, &[]))
+        .find(|p| p.is_file() && crate::model_folder::inside_model(p, xml_file, &[]))
 }
 
 /// The rotation nearest to `m` (`U Vᵀ` of its singular value decomposition); `None`

@@ -1,6 +1,9 @@
 //! Where a mesh URI points: `package://NAME/rest`, `file://` and relative paths.
 
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
+
+use crate::model_folder::{folder_of, inside_model, lexically_normal};
+use crate::package::{find_package, guess_package};
 
 /// The outcome of looking a mesh URI up.
 #[derive(Clone, Debug, PartialEq)]
@@ -22,7 +25,7 @@ pub(crate) enum MeshPath {
     /// A scheme other than `package://` and `file://`.
     UnsupportedScheme(String),
     /// The file exists but lies outside the model's folder and the package paths
-    /// (see [`inside_model`]); it is not read.
+    /// (see [`crate::model_folder::inside_model`]); it is not read.
     Outside(PathBuf),
 }
 
@@ -34,7 +37,7 @@ pub(crate) enum MeshPath {
 /// `file://` paths are absolute; other paths are relative to the URDF's folder.
 ///
 /// Unless `allow_outside`, a file found outside the model's folder and the package
-/// paths ([`inside_model`]) is [`MeshPath::Outside`].
+/// paths ([`crate::model_folder::inside_model`]) is [`MeshPath::Outside`].
 pub(crate) fn resolve(uri: &str, urdf_file: &Path, package_paths: &[PathBuf], allow_outside: bool) -> MeshPath {
     match locate(uri, urdf_file, package_paths) {
         MeshPath::Found(path) if !allow_outside && !inside_model(&path, urdf_file, package_paths) => {
@@ -45,20 +48,6 @@ pub(crate) fn resolve(uri: &str, urdf_file: &Path, package_paths: &[PathBuf], al
         }
         other => other,
     }
-}
-
-/// Whether `file` (symbolic links followed) lies inside the model's folder — the
-/// folder of `model_file` and its parent, where ROS packages keep `meshes/` beside
-/// `urdf/` — or inside one of `package_paths`. A model from an untrusted source
-/// cannot make the importer read `/etc/passwd` or a user's files this way.
-pub(crate) fn inside_model(file: &Path, model_file: &Path, package_paths: &[PathBuf]) -> bool {
-    let Ok(file) = std::fs::canonicalize(file) else {
-        return false;
-    };
-    let dir = folder_of(model_file);
-    let model_root = dir.parent().filter(|p| p.parent().is_some()).unwrap_or(&dir).to_path_buf();
-    let roots = std::iter::once(model_root).chain(package_paths.iter().filter_map(|p| std::fs::canonicalize(p).ok()));
-    roots.into_iter().any(|root| file.starts_with(root))
 }
 
 /// Where `uri` points, wherever that is.
@@ -83,66 +72,9 @@ fn locate(uri: &str, urdf_file: &Path, package_paths: &[PathBuf]) -> MeshPath {
     }
 }
 
-/// The folder of `file` (canonical if it exists), where its relative paths start.
-pub(crate) fn folder_of(file: &Path) -> PathBuf {
-    let parent = file.parent().filter(|p| !p.as_os_str().is_empty());
-    let dir = parent.unwrap_or(Path::new("."));
-    std::fs::canonicalize(dir).unwrap_or_else(|_| dir.to_path_buf())
-}
-
-/// The folder of package `name`, searched in each of `package_paths`, then in
-/// `dir` and each of its ancestors (see [`resolve`]).
-pub(crate) fn find_package(name: &str, dir: &Path, package_paths: &[PathBuf]) -> Option<PathBuf> {
-    (package_paths.iter().map(PathBuf::as_path)).chain(dir.ancestors()).find_map(|folder| package_folder(folder, name))
-}
-
-/// The first of `dir` and its ancestors under which `rest` is a file: where a
-/// package that was not found probably is.
-pub(crate) fn guess_package(dir: &Path, rest: &str) -> Option<PathBuf> {
-    dir.ancestors().find(|a| a.join(rest).is_file()).map(Path::to_path_buf)
-}
-
 fn existing(path: PathBuf) -> MeshPath {
     let path = lexically_normal(&path);
     if path.is_file() { MeshPath::Found(path) } else { MeshPath::Missing(path) }
-}
-
-/// `path` without `.` components and with each `..` cancelling the folder before
-/// it (`a/./b/../c` → `a/c`), so that messages show plain paths.
-pub(crate) fn lexically_normal(path: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for component in path.components() {
-        match component {
-            Component::CurDir => {}
-            Component::ParentDir if matches!(out.components().next_back(), Some(Component::Normal(_))) => {
-                out.pop();
-            }
-            other => out.push(other),
-        }
-    }
-    out
-}
-
-/// The folder of package `name` at `folder`: the folder itself if it is the
-/// package, else its sub-folder `name`.
-fn package_folder(folder: &Path, name: &str) -> Option<PathBuf> {
-    let is_package = folder.file_name().is_some_and(|f| f == name) || declares_package(folder, name);
-    if is_package {
-        return Some(folder.to_path_buf());
-    }
-    let sub = folder.join(name);
-    sub.is_dir().then_some(sub)
-}
-
-/// Whether `folder/package.xml` says `<name>name</name>`.
-fn declares_package(folder: &Path, name: &str) -> bool {
-    let Ok(text) = std::fs::read_to_string(folder.join("package.xml")) else {
-        return false;
-    };
-    let Ok(doc) = roxmltree::Document::parse(&text) else {
-        return false;
-    };
-    super::xml::child(doc.root_element(), "name").and_then(|n| n.text()).map(str::trim) == Some(name)
 }
 
 #[cfg(test)]
@@ -238,12 +170,6 @@ mod tests {
             std::os::unix::fs::symlink(dir.join("secret/key.stl"), dir.join("models/arm/meshes/link.stl")).unwrap();
             assert!(matches!(resolve("../meshes/link.stl", &urdf, &[], false), MeshPath::Outside(_)));
         }
-    }
-
-    #[test]
-    fn paths_are_shown_without_dots() {
-        assert_eq!(lexically_normal(Path::new("/a/urdf/./../meshes/x.stl")), Path::new("/a/meshes/x.stl"));
-        assert_eq!(lexically_normal(Path::new("../../x.stl")), Path::new("../../x.stl"));
     }
 
     #[test]

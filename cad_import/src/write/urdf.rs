@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use lagrange::{FrameKind, JointKind, Model, SpatialInertia, Transform};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
-use crate::urdf::paths::lexically_normal;
+use crate::model_folder::lexically_normal;
 use crate::{Geometry, LinkGeometry, Robot};
 
 /// How [`to_urdf`] writes paths.

@@ -236,7 +236,7 @@ impl<'o> Expander<'o> {
         let path = include::locate(&filename, &e.location.file, &place)?;
         let main = self.files.first().cloned().unwrap_or_default();
         if !self.options.allow_outside_paths
-            && !crate::urdf::paths::inside_model(&path, &main, &self.options.package_paths)
+            && !crate::model_folder::inside_model(&path, &main, &self.options.package_paths)
         {
             return Err(place.problem(
                 0,

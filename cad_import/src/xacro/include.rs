@@ -8,7 +8,7 @@ use super::MAX_OUTPUT_BYTES;
 use super::site::Place;
 use super::tree::{self, Element};
 use crate::ImportError;
-use crate::urdf::paths::{folder_of, lexically_normal};
+use crate::model_folder::{folder_of, lexically_normal};
 
 /// The file `filename` names, relative to the folder of `including` unless
 /// absolute; canonical if it exists.

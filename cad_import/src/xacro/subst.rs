@@ -9,7 +9,8 @@ use std::path::{Path, PathBuf};
 use super::expr::{self, Names};
 use super::site::{Place, Span};
 use super::value::Value;
-use crate::urdf::paths::{find_package, folder_of, guess_package};
+use crate::model_folder::folder_of;
+use crate::package::{find_package, guess_package};
 use crate::{ImportError, Warning, WarningKind};
 
 /// What substitution needs besides property names.

@@ -53,8 +53,7 @@ fn main() -> AppExit {
     let mut app = demo_app(&setup, &cli.harness);
     app.add_plugins(bevy_lagrange::LagrangePlugin::new());
     let mut bare = full.clone();
-    bare.model = full.model.map_actuators(Actuator::without_coulomb);
-    bare.robot.model = bare.model.clone();
+    bare.description.robot.model = full.model().map_actuators(Actuator::without_coulomb);
     let mut assets = app.world_mut().resource_mut::<Assets<RobotAsset>>();
     let variants =
         Variants { friction: assets.add(full), nofriction: assets.add(bare), without_coulomb: cli.nofriction };

@@ -56,9 +56,8 @@ fn main() -> AppExit {
         eprintln!("error: no built-in robot `{}`; expected one of {}", cli.robot, lagrange::robots::names().join(", "));
         return AppExit::error();
     };
-    asset.model = lagrange_rapier::compare::comparison_model(&asset.model);
-    asset.robot.model = asset.model.clone();
-    asset.initial_q = start_pose(&cli.robot, &asset.initial_q);
+    asset.description.robot.model = lagrange_rapier::compare::comparison_model(asset.model());
+    asset.description.initial_q = start_pose(&cli.robot, &asset.description.initial_q);
     let setup = DemoSetup {
         title: format!(
             "{}: Lagrange (left, RK4) and rapier3d (right, blue, {} substeps), no friction, no torques",
@@ -70,19 +69,19 @@ fn main() -> AppExit {
     let mut app = demo_app(&setup, &cli.harness);
     app.add_plugins(LagrangePlugin::new());
     let dt = app.world().resource::<Time<Fixed>>().timestep().as_secs_f64();
-    let mut rapier = match RapierRobot::new(&asset.model, RapierOptions { dt, substeps: cli.substeps.max(1) }) {
+    let mut rapier = match RapierRobot::new(asset.model(), RapierOptions { dt, substeps: cli.substeps.max(1) }) {
         Ok(robot) => robot,
         Err(e) => {
             eprintln!("error: rapier cannot build `{}`: {e}", cli.robot);
             return AppExit::error();
         }
     };
-    let n = asset.model.nv();
-    if let Err(e) = rapier.set_state(&asset.initial_q, &DVector::zeros(n)) {
+    let n = asset.model().nv();
+    if let Err(e) = rapier.set_state(&asset.description.initial_q, &DVector::zeros(n)) {
         eprintln!("error: {e}");
         return AppExit::error();
     }
-    let up = up_rotation(asset.model.gravity());
+    let up = up_rotation(asset.model().gravity());
     let handle = app.world_mut().resource_mut::<Assets<RobotAsset>>().add(asset);
     let root =
         app.world_mut().spawn((Transform::from_xyz(HALF_GAP, 0.0, 0.0).with_rotation(up), Visibility::default())).id();

@@ -15,6 +15,7 @@ use bevy_lagrange::{JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Ro
 use clap::Parser;
 use lagrange::simulate::Command;
 use lagrange::{Data, forward_kinematics};
+use lagrange_cad::Description;
 use lagrange_cad::check::{RepairKind, RepairOptions, repair};
 use lagrange_demos::app::{DemoSetup, demo_app};
 use lagrange_demos::args::HarnessArgs;
@@ -94,14 +95,12 @@ fn main() -> AppExit {
     let repairs: Vec<RepairKind> = cli.repair.iter().flatten().copied().collect();
     if !repairs.is_empty() {
         let options = RepairOptions { repairs, ..RepairOptions::default() };
-        match repair(&asset.robot, &options) {
+        match repair(&asset.description.robot, &options) {
             Ok((robot, applied)) => {
                 for change in &applied {
                     eprintln!("repaired: {change}");
                 }
-                let (name, poses, initial_q) = (asset.name.clone(), asset.poses.clone(), asset.initial_q.clone());
-                asset = RobotAsset::from_robot(robot);
-                (asset.name, asset.poses, asset.initial_q) = (name, poses, initial_q);
+                asset = RobotAsset::new(Description { robot, ..asset.description });
             }
             Err(e) => {
                 eprintln!("error: the repaired {} cannot be built: {e}", cli.path.display());
@@ -109,7 +108,7 @@ fn main() -> AppExit {
             }
         }
     }
-    let had_visuals = !asset.robot.visuals.is_empty();
+    let had_visuals = !asset.description.robot.visuals.is_empty();
     let shown = fallback_geometry(&mut asset);
     let geometry = match shown {
         Shown::Visuals => "visual geometry",
@@ -122,35 +121,35 @@ fn main() -> AppExit {
     }
     if let Some(pose) = &cli.pose {
         let Some(q) = asset.pose(pose).cloned() else {
-            let known: Vec<&str> = asset.poses.iter().map(|(n, _)| n.as_str()).collect();
+            let known: Vec<&str> = asset.description.poses.iter().map(|(n, _)| n.as_str()).collect();
             eprintln!("error: {} has no pose `{pose}`; its poses: {}", cli.path.display(), known.join(", "));
             return AppExit::error();
         };
-        asset.initial_q = q;
+        asset.description.initial_q = q;
     }
     if let Some(q) = &cli.q {
-        if q.len() != asset.model.nv() {
-            eprintln!("error: --q has {} values but {} has {} joints", q.len(), cli.path.display(), asset.model.nv());
+        if q.len() != asset.model().nv() {
+            eprintln!("error: --q has {} values but {} has {} joints", q.len(), cli.path.display(), asset.model().nv());
             return AppExit::error();
         }
-        asset.initial_q = DVector::from_column_slice(q);
+        asset.description.initial_q = DVector::from_column_slice(q);
     }
-    let lift = mounting_height(&asset.model);
+    let lift = mounting_height(asset.model());
     let (focus, radius) = framing(&asset);
     let focus = focus + Vec3::Y * lift;
     let setup = DemoSetup {
-        title: format!("{} ({}): {} joints", asset.name, cli.path.display(), asset.model.nv()),
+        title: format!("{} ({}): {} joints", asset.name(), cli.path.display(), asset.model().nv()),
         camera: OrbitCamera::new(focus, radius, 0.6, 0.3),
         ground_size: (radius * 1.5).clamp(4.0, 30.0).ceil(),
     };
     let mut app = demo_app(&setup, &cli.harness);
     app.add_plugins((LagrangePlugin::new(), AutopilotPlugin));
-    let gravity = asset.model.gravity();
+    let gravity = asset.model().gravity();
     let mut weightless = asset.clone();
-    weightless.model = asset.model.with_gravity(Vector3::zeros());
+    weightless.description.robot.model = asset.model().with_gravity(Vector3::zeros());
     weightless.robot.model = weightless.model.clone();
-    let initial = targets(&asset.initial_q);
-    let wave = cli.wave.then(|| waving(&asset.model, &asset.initial_q));
+    let initial = targets(&asset.description.initial_q);
+    let wave = cli.wave.then(|| waving(asset.model(), &asset.description.initial_q));
     let mut assets = app.world_mut().resource_mut::<Assets<RobotAsset>>();
     let variants = Variants { with_gravity: assets.add(asset), without_gravity: assets.add(weightless), gravity };
     let switches = Switches { gravity: !cli.no_gravity, free: cli.free, restore: None };
@@ -193,7 +192,7 @@ enum Shown {
 
 /// Whether any of `asset`'s visuals can be drawn: a primitive, or a mesh that was read.
 fn any_drawable(asset: &RobotAsset) -> bool {
-    asset.robot.visuals.iter().enumerate().any(|(i, visual)| {
+    asset.description.robot.visuals.iter().enumerate().any(|(i, visual)| {
         !matches!(visual.geometry, lagrange_cad::Geometry::Mesh { .. })
             || asset.meshes.get(i).is_some_and(|m| !m.is_empty())
     })
@@ -203,21 +202,17 @@ fn any_drawable(asset: &RobotAsset) -> bool {
 /// that reference another machine's files) by the collision shapes, or by nothing
 /// (the plugin then draws rods and balls).
 fn fallback_geometry(asset: &mut RobotAsset) -> Shown {
-    if asset.robot.visuals.is_empty() || any_drawable(asset) {
-        return if asset.robot.visuals.is_empty() { Shown::Skeleton } else { Shown::Visuals };
+    let visuals = &asset.description.robot.visuals;
+    if visuals.is_empty() || any_drawable(asset) {
+        return if visuals.is_empty() { Shown::Skeleton } else { Shown::Visuals };
     }
     let rebuilt = |visuals| {
-        let mut robot = asset.robot.clone();
-        robot.visuals = visuals;
-        let mut rebuilt = RobotAsset::from_robot(robot);
-        rebuilt.name = asset.name.clone();
-        rebuilt.poses = asset.poses.clone();
-        rebuilt.initial_q = asset.initial_q.clone();
-        rebuilt.initial_qd = asset.initial_qd.clone();
-        rebuilt
+        let mut description = asset.description.clone();
+        description.robot.visuals = visuals;
+        RobotAsset::new(description)
     };
-    let collisions = rebuilt(asset.robot.collisions.clone());
-    if !collisions.robot.visuals.is_empty() && any_drawable(&collisions) {
+    let collisions = rebuilt(asset.description.robot.collisions.clone());
+    if !collisions.description.robot.visuals.is_empty() && any_drawable(&collisions) {
         *asset = collisions;
         Shown::Collisions
     } else {
@@ -272,10 +267,10 @@ fn targets(q: &DVector<f64>) -> Vec<Command> {
 /// initial pose (in Bevy's axes) and 2.2 times their spread or 1.6 times the
 /// robot's reach, at least 1.2 m.
 fn framing(asset: &RobotAsset) -> (Vec3, f32) {
-    let model = &asset.model;
+    let model = asset.model();
     let mut data = Data::new(model);
-    if asset.initial_q.len() == model.nv() {
-        forward_kinematics(model, &mut data, &asset.initial_q);
+    if asset.description.initial_q.len() == model.nv() {
+        forward_kinematics(model, &mut data, &asset.description.initial_q);
     }
     let up = up_rotation(model.gravity());
     let points: Vec<Vec3> = data

@@ -2,10 +2,11 @@
 //! with the `render` feature, reads its meshes); a robot.toml starts at its initial
 //! state; an unknown built-in is refused.
 
-use crate::common::{app, assets, until_spawned};
+use crate::common::{app, app_on, assets, until_spawned};
 use bevy::prelude::*;
 use bevy_lagrange::{
     BuiltinRobot, JointState, LagrangePlugin, Robot, RobotAsset, RobotLink, RobotRoot, RobotSimulation,
+    RobotSpawnFailed,
 };
 
 #[test]
@@ -17,18 +18,18 @@ fn ur5_with_meshes_loads_and_spawns_its_links() {
     app.update();
 
     let asset = app.world().resource::<Assets<RobotAsset>>().get(&handle).unwrap();
-    assert_eq!(asset.model.nv(), 6);
-    assert_eq!(asset.robot.visuals.len(), 7);
+    assert_eq!(asset.model().nv(), 6);
+    assert_eq!(asset.description.robot.visuals.len(), 7);
     #[cfg(feature = "render")]
-    for (visual, meshes) in asset.robot.visuals.iter().zip(&asset.meshes) {
+    for (visual, meshes) in asset.description.robot.visuals.iter().zip(&asset.meshes) {
         let triangles: usize = meshes.iter().map(|m| m.indices.len() / 3).sum();
         assert!(triangles > 100, "link `{}`: {triangles} triangles", visual.link);
         for m in meshes {
             assert_eq!(m.normals.len(), m.positions.len());
         }
     }
-    let bodies = asset.model.n_bodies();
-    let names: Vec<String> = (0..bodies).map(|b| asset.model.body_name(b).to_string()).collect();
+    let bodies = asset.model().n_bodies();
+    let names: Vec<String> = (0..bodies).map(|b| asset.model().body_name(b).to_string()).collect();
 
     let world = app.world_mut();
     let (root, root_parent) = {
@@ -103,15 +104,56 @@ fn an_unknown_builtin_is_refused_and_not_retried() {
 }
 
 #[test]
-fn a_missing_file_is_refused() {
+fn a_missing_file_is_refused_and_reported() {
     let mut app = app(LagrangePlugin::new(), 1e-3);
     let handle = app.world().resource::<AssetServer>().load("missing.urdf");
     let robot = app.world_mut().spawn((Robot(handle), Transform::default())).id();
-    for _ in 0..200 {
+    let mut reports = Vec::new();
+    for _ in 0..2000 {
         app.update();
-        std::thread::sleep(std::time::Duration::from_micros(200));
+        let messages = app.world().resource::<Messages<RobotSpawnFailed>>();
+        reports.extend(messages.iter_current_update_messages().cloned());
+        if !reports.is_empty() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_micros(500));
+    }
+    assert_eq!(reports.len(), 1, "one report of the failed load");
+    assert_eq!(reports[0].robot, robot);
+    assert!(reports[0].message.contains("missing.urdf"), "{}", reports[0].message);
+    for _ in 0..3 {
+        app.update();
+        let messages = app.world().resource::<Messages<RobotSpawnFailed>>();
+        assert_eq!(messages.iter_current_update_messages().count(), 0, "reported once");
     }
     assert!(app.world().get::<RobotSimulation>(robot).is_none());
+}
+
+/// Updates `app` until a [`RobotSpawnFailed`] is sent; its text.
+fn spawn_failure(app: &mut App) -> String {
+    for _ in 0..2000 {
+        app.update();
+        let messages = app.world().resource::<Messages<RobotSpawnFailed>>();
+        if let Some(failure) = messages.iter_current_update_messages().next() {
+            return failure.message.clone();
+        }
+        std::thread::sleep(std::time::Duration::from_micros(500));
+    }
+    panic!("no RobotSpawnFailed was sent");
+}
+
+#[test]
+fn an_asset_over_the_size_limit_is_refused_as_every_reader_refuses_it() {
+    let dir = std::env::temp_dir().join(format!("bevy_lagrange_large_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let limit = lagrange_cad::xml_document::DEFAULT_MAX_FILE_SIZE;
+    std::fs::File::create(dir.join("huge.urdf")).unwrap().set_len(limit + 1).unwrap();
+    let mut app = app_on(&dir, LagrangePlugin::new(), 1e-3);
+    let handle = app.world().resource::<AssetServer>().load("huge.urdf");
+    app.world_mut().spawn((Robot(handle), Transform::default()));
+    let message = spawn_failure(&mut app);
+    assert!(message.contains("huge.urdf") && message.contains("limit"), "{message}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -142,7 +184,7 @@ fn a_modified_asset_respawns_the_robot_as_a_hot_reload_does() {
     {
         let mut assets = app.world_mut().resource_mut::<Assets<RobotAsset>>();
         let Some(mut asset) = assets.get_mut(&handle) else { panic!("the asset is there") };
-        asset.initial_q.copy_from_slice(&q);
+        asset.description.initial_q.copy_from_slice(&q);
     }
     for _ in 0..3 {
         app.update();

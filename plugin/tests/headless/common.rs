@@ -15,8 +15,13 @@ pub fn assets() -> PathBuf {
 /// `MinimalPlugins`, the asset plugin on the repository's assets, `plugin`, and a fixed
 /// step of `dt` seconds that advances once per `app.update()`.
 pub fn app(plugin: LagrangePlugin, dt: f64) -> App {
+    app_on(&assets(), plugin, dt)
+}
+
+/// [`app`] with the asset plugin on `folder`.
+pub fn app_on(folder: &std::path::Path, plugin: LagrangePlugin, dt: f64) -> App {
     let mut app = App::new();
-    let file_path = assets().to_string_lossy().into_owned();
+    let file_path = folder.to_string_lossy().into_owned();
     app.add_plugins((MinimalPlugins, AssetPlugin { file_path, ..default() }, TransformPlugin, plugin));
     let timestep = Duration::from_secs_f64(dt);
     app.insert_resource(Time::<Fixed>::from_duration(timestep));

@@ -1,15 +1,19 @@
 //! The models the rapier suites run on: every built-in robot, the bundled UR5 and the
-//! URDFs of the shared CAD samples that import without errors
-//! (`/work/shared/cad_samples/urdf_*`, not copied; skipped with a note when absent).
+//! URDFs of the CAD samples (the collection when present, else those the repository
+//! keeps, with a `SKIPPED:` note; see [`lagrange_test_support`]). A sample that does
+//! not import must be named in [`EXPECTED_IMPORT_FAILURES`].
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use lagrange::Model;
 use lagrange_cad::urdf::{UrdfOptions, load};
 use lagrange_rapier::compare::{ValidationOptions, comparison_model, unit_acceleration_torques};
 use nalgebra::DVector;
 
-const SAMPLES: &str = "/work/shared/cad_samples";
+/// The sample URDFs that are refused on purpose (not well-formed XML, a xacro that
+/// only an including file uses): named expected failures, never silent skips.
+pub const EXPECTED_IMPORT_FAILURES: &[&str] =
+    &["urdf_fusion360_basic_robot_mm/urdf/materials.xacro", "urdf_puma560_handmade_bad/puma560_malformed_xml.urdf"];
 
 /// One model with where its trajectories start.
 pub struct Case {
@@ -36,25 +40,19 @@ impl Case {
     }
 }
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
+/// The URDF at `path` as a case from q = 0; `None` only for a named expected failure
+/// (any other import error fails the suite).
 fn urdf_case(name: String, path: &Path) -> Option<Case> {
-    let robot = load(path, &UrdfOptions::default()).ok()?;
-    let nv = robot.model.nv();
-    Some(Case { name, model: robot.model, initial_q: DVector::zeros(nv), poses: Vec::new() })
-}
-
-fn urdf_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for path in entries.flatten().map(|e| e.path()) {
-        if path.is_dir() {
-            urdf_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "urdf" || e == "xacro") {
-            out.push(path);
+    match load(path, &UrdfOptions::default()) {
+        Ok(robot) => {
+            assert!(!EXPECTED_IMPORT_FAILURES.contains(&name.as_str()), "{name} is expected to fail but imports");
+            let nv = robot.model.nv();
+            Some(Case { name, model: robot.model, initial_q: DVector::zeros(nv), poses: Vec::new() })
+        }
+        Err(e) => {
+            assert!(EXPECTED_IMPORT_FAILURES.contains(&name.as_str()), "{name} does not import: {e}");
+            eprintln!("expected failure: {name} is refused: {e}");
+            None
         }
     }
 }
@@ -73,22 +71,12 @@ pub fn cases() -> Vec<Case> {
             }
         })
         .collect();
-    cases.extend(urdf_case("assets/ur5/ur5_robot.urdf".into(), &root().join("assets/ur5/ur5_robot.urdf")));
-    let mut files = Vec::new();
-    match std::fs::read_dir(SAMPLES) {
-        Ok(entries) => {
-            for entry in entries.flatten() {
-                if entry.file_name().to_string_lossy().starts_with("urdf_") {
-                    urdf_files(&entry.path(), &mut files);
-                }
-            }
-        }
-        Err(_) => eprintln!("note: {SAMPLES} is absent; the CAD sample URDFs are skipped"),
-    }
-    files.sort();
+    let ur5 = lagrange_test_support::repo_file("assets/ur5/ur5_robot.urdf");
+    cases.push(urdf_case("assets/ur5/ur5_robot.urdf".into(), &ur5).expect("the bundled UR5 imports"));
+    let files = lagrange_test_support::sample_files("urdf_", &[".urdf", ".xacro"]);
     let samples: Vec<Case> =
-        files.iter().filter_map(|f| urdf_case(f.strip_prefix(SAMPLES).unwrap_or(f).display().to_string(), f)).collect();
-    assert!(files.is_empty() || samples.len() >= 5, "the CAD samples that import: {}", samples.len());
+        files.iter().filter_map(|f| urdf_case(lagrange_test_support::sample_name(f), f)).collect();
+    assert!(samples.len() >= 2, "the CAD samples that import: {}", samples.len());
     cases.extend(samples);
     cases
 }
