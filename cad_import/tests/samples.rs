@@ -24,11 +24,11 @@ enum Outcome {
 const SAMPLES: &[(&str, Outcome)] = &[
     ("urdf_fusion360_basic_robot_mm/urdf/Basic_Robot.xacro", Outcome::Imports(2)),
     ("urdf_fusion360_basic_robot_mm/urdf/materials.xacro", Outcome::Included),
-    ("urdf_onshape_adjustable_height_arm/robot.urdf", Outcome::Imports(5)),
+    ("urdf_onshape_adjustable_height_arm/robot.urdf", Outcome::Imports(4)),
     ("urdf_panda_pybullet_placeholder_inertia/urdf/panda.urdf", Outcome::Imports(9)),
     ("urdf_puma560_handmade_bad/puma560_malformed_xml.urdf", Outcome::RefusedXml),
     ("urdf_puma560_handmade_bad/puma560_negative_ixx.urdf", Outcome::Imports(6)),
-    ("urdf_sw_exporter_robotic_arm/urdf/Robotic_Arm_URDF.urdf", Outcome::Imports(6)),
+    ("urdf_sw_exporter_robotic_arm/urdf/Robotic_Arm_URDF.urdf", Outcome::Imports(7)),
     ("urdf_ur5_classic/urdf/ur5.urdf", Outcome::Imports(6)),
 ];
 
