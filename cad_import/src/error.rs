@@ -115,7 +115,7 @@ pub enum ImportError {
     },
     /// A joint type that Lagrange does not support yet (`floating`, `planar`).
     #[error(
-        "{location}: {element}: type `{joint_type}`: floating/planar joints are not supported yet; expected revolute, continuous, prismatic or fixed"
+        "{location}: {element}: type `{joint_type}`: {joint_type} joints are not supported yet (urdfdom reads them; Lagrange's core has no {joint_type} joint); expected revolute, continuous, prismatic or fixed"
     )]
     UnsupportedJoint {
         /// The joint.
@@ -146,6 +146,21 @@ pub enum ImportError {
         element: String,
         /// The axis as written.
         text: String,
+    },
+    /// A number attribute outside the values it may take (a negative damping, a zero
+    /// mesh scale).
+    #[error("{location}: {element}: attribute `{attribute}` is {value}; expected {expected}")]
+    OutOfRange {
+        /// The attribute.
+        location: Location,
+        /// The element.
+        element: String,
+        /// The attribute.
+        attribute: String,
+        /// The value as read (a vector as written).
+        value: String,
+        /// What it may be, with its unit.
+        expected: String,
     },
     /// A link has a negative mass.
     #[error("{location}: {element}: the mass is {mass} kg; expected a mass ≥ 0")]
@@ -405,6 +420,7 @@ impl ImportError {
             | ImportError::UnsupportedJoint { location, .. }
             | ImportError::UnknownJointType { location, .. }
             | ImportError::ZeroAxis { location, .. }
+            | ImportError::OutOfRange { location, .. }
             | ImportError::NegativeMass { location, .. }
             | ImportError::DuplicateName { location, .. }
             | ImportError::UnknownLink { location, .. }

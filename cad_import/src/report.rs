@@ -3,6 +3,7 @@
 use std::fmt;
 
 use crate::Location;
+use crate::check::Severity;
 
 /// What a warning is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -64,6 +65,30 @@ pub enum WarningKind {
     /// A mesh path leaves the model's folder and the allowed package folders; the
     /// mesh is not read.
     MeshOutsideRoot,
+    /// The `<robot>` has no `name` (urdfdom refuses such a file); the file's name
+    /// without its extensions is used.
+    UnnamedRobot,
+    /// A `<limit>`'s `effort` or `velocity` is ≤ 0, which URDF tools read as "no
+    /// limit": it is imported as no limit (an effort limit of 0 would cancel every
+    /// command).
+    NoLimitValue,
+    /// A joint axis that is not a unit vector was normalised (a note).
+    AxisNormalised,
+    /// An element that says nothing (a `<texture>` without `filename`) was ignored
+    /// (a note).
+    EmptyElement,
+}
+
+impl WarningKind {
+    /// How much warnings of this kind matter: [`Severity::Note`] where the import
+    /// did what the file evidently means (nothing to fix), [`Severity::Warning`]
+    /// otherwise (an import warning is never an [`Severity::Error`]).
+    pub fn severity(self) -> Severity {
+        match self {
+            WarningKind::AxisNormalised | WarningKind::EmptyElement => Severity::Note,
+            _ => Severity::Warning,
+        }
+    }
 }
 
 /// One suspicious thing in an imported file.

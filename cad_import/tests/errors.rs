@@ -67,11 +67,6 @@ fn root_must_be_robot() {
 }
 
 #[test]
-fn robot_needs_a_name() {
-    check("<robot>\n  <link name=\"a\"/>\n</robot>", 1, 1, &["<robot>: attribute `name` is missing; expected name="]);
-}
-
-#[test]
 fn link_needs_a_name() {
     let e = check(&with_link("  <link/>"), 3, 3, &["<link>: attribute `name` is missing"]);
     assert!(matches!(e, ImportError::MissingAttribute { ref attribute, .. } if attribute == "name"));
@@ -283,7 +278,8 @@ fn floating_and_planar_joints_are_not_supported_yet() {
             4,
             3,
             &[&format!(
-                "<joint name=\"base\">: type `{kind}`: floating/planar joints are not supported yet; expected revolute, continuous, prismatic or fixed"
+                "<joint name=\"base\">: type `{kind}`: {kind} joints are not supported yet (urdfdom reads them; \
+                 Lagrange's core has no {kind} joint); expected revolute, continuous, prismatic or fixed"
             )],
         );
         assert!(matches!(e, ImportError::UnsupportedJoint { .. }));
@@ -312,9 +308,98 @@ fn zero_axis_points_at_the_axis() {
         &["<axis> in <joint name=\"j\">: the axis \"0 0 0\" has zero length; expected a non-zero axis"],
     );
     assert!(matches!(e, ImportError::ZeroAxis { .. }));
-    // A fixed joint has no axis to check.
+    for kind in ["continuous", "prismatic"] {
+        let joint = joint.replace("revolute", kind);
+        let e = check(&with_joint(&joint), 6, 5, &["the axis \"0 0 0\" has zero length"]);
+        assert!(matches!(e, ImportError::ZeroAxis { .. }));
+    }
+    // A fixed joint's axis is ignored, as urdfdom does.
     let fixed = "  <joint name=\"j\" type=\"fixed\">\n    <parent link=\"a\"/><child link=\"b\"/>\n    <axis xyz=\"0 0 0\"/>\n  </joint>";
-    assert!(parse_str(&with_joint(fixed), Path::new("ok.urdf"), &UrdfOptions::default()).is_ok());
+    let robot = parse_str(&with_joint(fixed), Path::new("ok.urdf"), &UrdfOptions::default()).unwrap();
+    assert!(robot.report.warnings.iter().all(|w| w.kind != lagrange_cad::WarningKind::AxisNormalised));
+}
+
+#[test]
+fn negative_damping_and_friction_point_at_the_attribute() {
+    let dynamics = |attributes: &str, kind: &str| {
+        format!(
+            "  <joint name=\"j\" type=\"{kind}\">\n    <parent link=\"a\"/><child link=\"b\"/>\n    <dynamics {attributes}/>\n  </joint>"
+        )
+    };
+    let e = check(
+        &with_joint(&dynamics("damping=\"-0.5\" friction=\"0.1\"", "continuous")),
+        6,
+        15,
+        &[
+            "bad.urdf:6:15: <dynamics> in <joint name=\"j\">: attribute `damping` is -0.5; expected a value ≥ 0 N m s/rad",
+        ],
+    );
+    assert!(matches!(e, ImportError::OutOfRange { ref attribute, .. } if attribute == "damping"));
+    check(
+        &with_joint(&dynamics("damping=\"0.5\" friction=\"-2\"", "prismatic")),
+        6,
+        29,
+        &["<dynamics> in <joint name=\"j\">: attribute `friction` is -2; expected a value ≥ 0 N"],
+    );
+    // Zero is no damping: accepted.
+    let zero = with_joint(&dynamics("damping=\"0\" friction=\"0\"", "continuous"));
+    assert!(parse_str(&zero, Path::new("ok.urdf"), &UrdfOptions::default()).is_ok());
+}
+
+#[test]
+fn nan_and_infinite_numbers_are_located_errors_everywhere() {
+    let joint = |inner: &str| {
+        format!(
+            "  <joint name=\"j\" type=\"revolute\">\n    <parent link=\"a\"/><child link=\"b\"/>\n    {inner}\n  </joint>"
+        )
+    };
+    for (inner, column, attribute, text) in [
+        ("<dynamics damping=\"nan\"/>", 15, "damping", "nan"),
+        ("<dynamics friction=\"inf\"/>", 15, "friction", "inf"),
+        ("<limit lower=\"-1\" upper=\"1\" effort=\"NaN\" velocity=\"1\"/>", 33, "effort", "NaN"),
+        ("<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"-inf\"/>", 44, "velocity", "-inf"),
+        ("<limit lower=\"-inf\" upper=\"1\" effort=\"1\" velocity=\"1\"/>", 12, "lower", "-inf"),
+        ("<axis xyz=\"0 nan 1\"/>", 11, "xyz", "0 nan 1"),
+        ("<origin xyz=\"0 0 1\" rpy=\"0 infinity 0\"/>", 25, "rpy", "0 infinity 0"),
+        ("<mimic joint=\"x\" multiplier=\"nan\"/>", 22, "multiplier", "nan"),
+    ] {
+        let e = check(
+            &with_joint(&joint(inner)),
+            6,
+            column,
+            &[&format!("attribute `{attribute}` is \"{text}\", not a finite number; expected a number")],
+        );
+        assert!(matches!(e, ImportError::BadNumber { .. }), "{e}");
+    }
+    let link = "  <link name=\"b\">\n    <inertial>\n      <mass value=\"inf\"/>\n      <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>\n    </inertial>\n  </link>";
+    check(&with_link(link), 5, 13, &["<mass> in <link name=\"b\">: attribute `value` is \"inf\", not a finite number"]);
+    let mesh = "  <link name=\"b\">\n    <visual><geometry><mesh filename=\"m.stl\" scale=\"1 NaN 1\"/></geometry></visual>\n  </link>";
+    check(
+        &with_link(mesh),
+        4,
+        46,
+        &["<mesh> in <link name=\"b\">: attribute `scale` is \"1 NaN 1\", not a finite number"],
+    );
+}
+
+#[test]
+fn a_mesh_scale_with_a_zero_factor_points_at_the_scale() {
+    let mesh = "  <link name=\"b\">\n    <visual><geometry><mesh filename=\"m.stl\" scale=\"1 0 1\"/></geometry></visual>\n  </link>";
+    let e = check(
+        &with_link(mesh),
+        4,
+        46,
+        &[
+            "<mesh> in <link name=\"b\">: attribute `scale` is \"1 0 1\"; expected three non-zero factors (a negative one mirrors the mesh)",
+        ],
+    );
+    assert!(matches!(e, ImportError::OutOfRange { ref attribute, .. } if attribute == "scale"));
+    let collision = mesh.replace("visual", "collision").replace("1 0 1", "0.001 0.001 -0.0");
+    check(&with_link(&collision), 4, 49, &["attribute `scale` is \"0.001 0.001 -0.0\"; expected three non-zero"]);
+    // A negative factor mirrors the mesh: accepted.
+    let weld = "\n  <joint name=\"w\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>";
+    let mirrored = with_link(&(mesh.replace("1 0 1", "1 -1 1") + weld));
+    assert!(parse_str(&mirrored, Path::new("ok.urdf"), &UrdfOptions::default()).is_ok());
 }
 
 #[test]

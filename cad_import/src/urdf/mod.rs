@@ -15,9 +15,22 @@
 //! a macro body, into the body); `first_line` of [`ImportError::DuplicateName`] is
 //! the line in the first element's own file. Warnings of the expansion come first.
 //!
-//! Ignored on purpose, without a warning: `<gazebo>` under `<robot>`, and
-//! `<calibration>` and `<safety_controller>` under `<joint>`. Any other element or
-//! attribute the reader does not know gives a warning.
+//! Ignored on purpose, without a warning: `<gazebo>` under `<robot>`,
+//! `<calibration>` and `<safety_controller>` under `<joint>`, and `<material>` under
+//! `<collision>`. Any other element or attribute the reader does not know gives a
+//! warning.
+//!
+//! What urdfdom (the C++ reader of ROS, Pinocchio and Gazebo) reads, this reader
+//! reads, except `planar` and `floating` joints (a located
+//! [`ImportError::UnsupportedJoint`] until the core has them) and values that would
+//! break the simulation, which are located errors: a negative `<dynamics>`
+//! `damping` or `friction`, a zero `<axis>` on a moving joint, a mesh `scale` with a
+//! zero factor, a NaN or infinite number anywhere. Where urdfdom refuses a file whose
+//! meaning is clear, it is read with a warning: a `<robot>` without `name`, a
+//! `<limit>` without `effort` or `velocity`, a revolute or prismatic joint without
+//! `<limit>`. A `<limit>` `effort` or `velocity` ≤ 0 is read as no limit (warned); a
+//! non-unit axis is normalised (a note); a `<texture>` without `filename` is ignored
+//! (a note).
 //!
 //! Physical warnings in the report: links without `<inertial>` (imported
 //! massless), impossible inertia tensors, massless bodies moved by a joint,

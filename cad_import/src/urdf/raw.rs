@@ -1,12 +1,17 @@
 //! The raw layer: URDF XML read into structures that mirror the file, with the
 //! spec's defaults applied and the place of every element kept for messages.
 //!
-//! Element-level checks happen here (required attributes, numbers, joint types,
-//! zero axes, negative masses); tree checks are in [`super::validate`].
+//! Element-level checks happen here (required attributes, finite numbers, joint
+//! types, zero axes, negative masses, dampings and frictions, zero mesh scales);
+//! tree checks are in [`super::validate`].
+//!
+//! What urdfdom (the C++ reader of ROS, Pinocchio and Gazebo) accepts is read;
+//! what it refuses though the meaning is clear (a `<robot>` without `name`, a
+//! `<limit>` without `effort`) is read with a warning.
 //!
 //! Ignored on purpose, without a warning: `<gazebo>` under `<robot>`, and
 //! `<calibration>` and `<safety_controller>` under `<joint>` (they do not affect
-//! the dynamics). Every other element or attribute the reader does not know
+//! the dynamics), and `<material>` under `<collision>` (urdfdom ignores it too). Every other element or attribute the reader does not know
 //! gives an [`WarningKind::UnknownElement`] or [`WarningKind::UnknownAttribute`]
 //! warning.
 
@@ -125,8 +130,20 @@ pub(crate) struct RawTransmission {
     pub(crate) site: Site,
     pub(crate) name: String,
     pub(crate) joints: Vec<RawTransmissionJoint>,
-    /// From `<mechanicalReduction>` directly inside or in the first `<actuator>`.
-    pub(crate) reduction: Option<f64>,
+    /// The names of its `<actuator>`s, in document order.
+    pub(crate) actuators: Vec<String>,
+    /// Every `<mechanicalReduction>` outside its joints with where it is
+    /// (`directly inside`, `in <actuator name="m1">`): the one directly inside
+    /// first, then the actuators' in document order. The first is the
+    /// transmission's reduction.
+    pub(crate) reductions: Vec<(f64, String)>,
+}
+
+impl RawTransmission {
+    /// The reduction of joints without their own: the first of [`Self::reductions`].
+    pub(crate) fn reduction(&self) -> Option<f64> {
+        self.reductions.first().map(|&(value, _)| value)
+    }
 }
 
 /// A `<joint>` inside a `<transmission>`.
@@ -157,8 +174,18 @@ pub(crate) fn read(
     let mut repeatable = vec!["link", "joint", "material", "transmission"];
     repeatable.extend(IGNORED_ROBOT_CHILDREN);
     r.expect_only(root, &["name", "version"], &[], &repeatable);
+    let name = match root.attribute("name") {
+        Some(name) => name.to_string(),
+        None => {
+            let name = name_after(file);
+            let message =
+                format!("no `name` (urdfdom refuses such a file); the robot is called `{name}` after the file");
+            r.warn(root, WarningKind::UnnamedRobot, message);
+            name
+        }
+    };
     let mut robot = RawRobot {
-        name: r.required_attribute(root, "name")?.to_string(),
+        name,
         site: r.site(root),
         links: Vec::new(),
         joints: Vec::new(),
@@ -177,6 +204,15 @@ pub(crate) fn read(
         }
     }
     Ok((robot, r.warnings))
+}
+
+/// The file's name up to its first `.` (`ur3` for `ur3.urdf.xacro`), `robot` if empty.
+fn name_after(file: &Path) -> String {
+    let file_name = file.file_name().map(|n| n.to_string_lossy()).unwrap_or_default();
+    match file_name.split('.').next() {
+        Some(stem) if !stem.is_empty() => stem.to_string(),
+        _ => "robot".to_string(),
+    }
 }
 
 fn read_link(r: &mut Reader, node: Node) -> Result<RawLink, ImportError> {
@@ -265,13 +301,15 @@ fn read_joint(r: &mut Reader, node: Node) -> Result<RawJoint, ImportError> {
     let (child_link, child_site) = link_of("child")?;
     let origin = read_origin(r, node)?;
     let axis = read_axis(r, node, joint_type)?;
-    let limit = child(node, "limit").map(|n| read_limit(r, n)).transpose()?;
+    let limit = child(node, "limit").map(|n| read_limit(r, n, &name, joint_type)).transpose()?;
     let dynamics = match child(node, "dynamics") {
         Some(n) => {
             r.expect_only(n, &["damping", "friction"], &[], &[]);
+            let (damping_unit, friction_unit) =
+                if prismatic(joint_type) { ("N s/m", "N") } else { ("N m s/rad", "N m") };
             JointDynamics {
-                damping: r.number(n, "damping")?.unwrap_or(0.0),
-                friction: r.number(n, "friction")?.unwrap_or(0.0),
+                damping: r.non_negative_number(n, "damping", damping_unit)?.unwrap_or(0.0),
+                friction: r.non_negative_number(n, "friction", friction_unit)?.unwrap_or(0.0),
             }
         }
         None => JointDynamics::default(),
@@ -293,33 +331,83 @@ fn read_joint(r: &mut Reader, node: Node) -> Result<RawJoint, ImportError> {
     })
 }
 
-/// `<axis xyz>`, (1, 0, 0) if absent; an error if a moving joint's axis is zero.
+/// Whether the joint translates (its values are in N and m rather than N m and rad).
+fn prismatic(joint_type: JointType) -> bool {
+    joint_type == JointType::Moving(JointKind::Prismatic)
+}
+
+/// How far from 1 the length of an axis may be before it is normalised with a note
+/// (files often write 0.7071 for 1/√2).
+const AXIS_LENGTH_TOLERANCE: f64 = 1e-6;
+
+/// `<axis xyz>` as a unit vector, (1, 0, 0) if absent: an error if a moving joint's
+/// axis is zero, a note if it is normalised. A fixed joint's axis is ignored (as
+/// urdfdom does).
 fn read_axis(r: &mut Reader, joint: Node, joint_type: JointType) -> Result<Vector3<f64>, ImportError> {
     let Some(node) = child(joint, "axis") else {
         return Ok(Vector3::x());
     };
     r.expect_only(node, &["xyz"], &[], &[]);
     let axis = r.vector3(node, "xyz", Vector3::x())?;
-    if matches!(joint_type, JointType::Moving(_)) && axis.norm() < 1e-12 {
-        let site = r.site(node);
-        return Err(ImportError::ZeroAxis {
-            location: site.location,
-            element: site.element,
-            text: node.attribute("xyz").unwrap_or_default().to_string(),
-        });
+    if joint_type == JointType::Fixed {
+        return Ok(Vector3::x());
     }
-    Ok(axis)
+    let text = node.attribute("xyz").unwrap_or_default();
+    let length = axis.norm();
+    if length < 1e-12 {
+        let site = r.site(node);
+        return Err(ImportError::ZeroAxis { location: site.location, element: site.element, text: text.to_string() });
+    }
+    let unit = axis / length;
+    if (length - 1.0).abs() > AXIS_LENGTH_TOLERANCE {
+        let message =
+            format!("the axis \"{text}\" has length {length}; normalised to ({}, {}, {})", unit.x, unit.y, unit.z);
+        r.warn(node, WarningKind::AxisNormalised, message);
+    }
+    Ok(unit)
 }
 
-fn read_limit(r: &mut Reader, node: Node) -> Result<RawLimit, ImportError> {
+/// A `<limit>`; its `effort` and `velocity` are checked on a moving joint only (a
+/// fixed joint's limits mean nothing).
+fn read_limit(r: &mut Reader, node: Node, joint: &str, joint_type: JointType) -> Result<RawLimit, ImportError> {
     r.expect_only(node, &["lower", "upper", "effort", "velocity"], &[], &[]);
+    let (effort, velocity) = match joint_type {
+        JointType::Fixed => (r.number(node, "effort")?, r.number(node, "velocity")?),
+        JointType::Moving(kind) => {
+            let (effort_unit, velocity_unit) = if kind.is_rotational() { ("N m", "rad/s") } else { ("N", "m/s") };
+            (
+                read_rate_limit(r, node, joint, "effort", effort_unit)?,
+                read_rate_limit(r, node, joint, "velocity", velocity_unit)?,
+            )
+        }
+    };
     Ok(RawLimit {
         site: r.site(node),
         lower: r.number(node, "lower")?,
         upper: r.number(node, "upper")?,
-        effort: r.number(node, "effort")?,
-        velocity: r.number(node, "velocity")?,
+        effort,
+        velocity,
     })
+}
+
+/// `effort` or `velocity` of a `<limit>` \[`unit`\]: `None`, with a warning, when
+/// absent (urdfdom refuses that) or ≤ 0 (which URDF tools read as no limit; an
+/// effort limit of 0 would cancel every command).
+fn read_rate_limit(
+    r: &mut Reader,
+    node: Node,
+    joint: &str,
+    name: &str,
+    unit: &str,
+) -> Result<Option<f64>, ImportError> {
+    let problem = match r.number(node, name)? {
+        Some(value) if value > 0.0 => return Ok(Some(value)),
+        Some(value) => format!("{name}=\"{value}\" ({unit}) is no limit"),
+        None => format!("no `{name}` (urdfdom refuses a <limit> without it)"),
+    };
+    let message = format!("joint `{joint}`: {problem}; imported with no {name} limit");
+    r.warn(node, WarningKind::NoLimitValue, message);
+    Ok(None)
 }
 
 fn read_mimic(r: &mut Reader, node: Node) -> Result<RawMimic, ImportError> {
@@ -336,8 +424,8 @@ fn read_mimic(r: &mut Reader, node: Node) -> Result<RawMimic, ImportError> {
 /// shape Lagrange knows.
 fn read_shape(r: &mut Reader, node: Node) -> Result<Option<RawShape>, ImportError> {
     let is_visual = node.tag_name().name() == "visual";
-    let known: &[&str] = if is_visual { &["origin", "geometry", "material"] } else { &["origin", "geometry"] };
-    r.expect_only(node, &["name"], known, &[]);
+    // A collision's <material> is known (so not warned about) but not read, as urdfdom does.
+    r.expect_only(node, &["name"], &["origin", "geometry", "material"], &[]);
     let origin = read_origin(r, node)?;
     let geometry_node = r.required_child(node, "geometry")?;
     let mut shapes = geometry_node.children().filter(Node::is_element);
@@ -378,11 +466,14 @@ fn read_geometry(r: &mut Reader, node: Node) -> Result<Option<Geometry>, ImportE
         }
         "mesh" => {
             r.expect_only(node, &["filename", "scale"], &[], &[]);
-            Geometry::Mesh {
-                uri: r.required_attribute(node, "filename")?.to_string(),
-                resolved: None,
-                scale: r.vector3(node, "scale", Vector3::repeat(1.0))?,
+            let uri = r.required_attribute(node, "filename")?.to_string();
+            let scale = r.vector3(node, "scale", Vector3::repeat(1.0))?;
+            if scale.iter().any(|&c| c == 0.0) {
+                let value = format!("\"{}\"", node.attribute("scale").unwrap_or_default());
+                let expected = "three non-zero factors (a negative one mirrors the mesh)";
+                return Err(r.out_of_range(node, "scale", value, expected));
             }
+            Geometry::Mesh { uri, resolved: None, scale }
         }
         _ => {
             let message = format!(
@@ -410,7 +501,11 @@ fn read_material(r: &mut Reader, node: Node, named: bool) -> Result<RawMaterial,
     let texture = match child(node, "texture") {
         Some(n) => {
             r.expect_only(n, &["filename"], &[], &[]);
-            Some(r.required_attribute(n, "filename")?.to_string())
+            let filename = n.attribute("filename");
+            if filename.is_none() {
+                r.warn(n, WarningKind::EmptyElement, "a <texture> without `filename` names no texture; ignored");
+            }
+            filename.map(str::to_string)
         }
         None => None,
     };
@@ -420,12 +515,16 @@ fn read_material(r: &mut Reader, node: Node, named: bool) -> Result<RawMaterial,
 fn read_transmission(r: &mut Reader, node: Node) -> Result<RawTransmission, ImportError> {
     r.expect_only(node, &["name", "type"], &["type", "mechanicalReduction"], &["joint", "actuator"]);
     let name = r.required_attribute(node, "name")?.to_string();
-    let mut reduction = child(node, "mechanicalReduction").map(|n| r.text_number(n)).transpose()?;
+    let mut reductions = Vec::new();
+    if let Some(n) = child(node, "mechanicalReduction") {
+        reductions.push((r.text_number(n)?, "directly inside".to_string()));
+    }
+    let mut actuators = Vec::new();
     for actuator in children(node, "actuator") {
         r.expect_only(actuator, &["name"], &["mechanicalReduction"], &["hardwareInterface"]);
+        actuators.push(actuator.attribute("name").unwrap_or_default().to_string());
         if let Some(n) = child(actuator, "mechanicalReduction") {
-            let value = r.text_number(n)?;
-            reduction = reduction.or(Some(value));
+            reductions.push((r.text_number(n)?, format!("in {}", super::xml::label(actuator))));
         }
     }
     let mut joints = Vec::new();
@@ -437,5 +536,5 @@ fn read_transmission(r: &mut Reader, node: Node) -> Result<RawTransmission, Impo
             reduction: child(joint, "mechanicalReduction").map(|n| r.text_number(n)).transpose()?,
         });
     }
-    Ok(RawTransmission { site: r.site(node), name, joints, reduction })
+    Ok(RawTransmission { site: r.site(node), name, joints, actuators, reductions })
 }

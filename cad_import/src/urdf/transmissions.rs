@@ -3,13 +3,15 @@
 
 use lagrange::Model;
 
-use super::raw::RawRobot;
+use super::raw::{RawRobot, RawTransmission};
 use crate::{ImportReport, Transmission, WarningKind};
 
 /// The transmissions of the moving joints. A reduction inside the `<joint>` wins
-/// over one directly inside the `<transmission>` or in its `<actuator>`; without
-/// any, 1 is assumed with a warning. A reduction of 0 (which cannot drive a joint)
-/// and a second transmission of one joint are kept with a warning.
+/// over one directly inside the `<transmission>`, which wins over the first
+/// `<actuator>`'s; without any, 1 is assumed with a warning. A reduction of 0
+/// (which cannot drive a joint) and a second transmission of one joint are kept
+/// with a warning. A transmission of several actuators or reductions, or of several
+/// joints, is warned about with the rule applied.
 pub(crate) fn transmissions(raw: &RawRobot, model: &Model, report: &mut ImportReport) -> Vec<Transmission> {
     let mut out: Vec<Transmission> = Vec::new();
     for transmission in &raw.transmissions {
@@ -17,6 +19,7 @@ pub(crate) fn transmissions(raw: &RawRobot, model: &Model, report: &mut ImportRe
             let warning = transmission.site.warning(WarningKind::Transmission, "no <joint>; ignored");
             report.warnings.push(warning);
         }
+        warn_several(transmission, report);
         for joint in &transmission.joints {
             if model.joint_index(&joint.name).is_none() {
                 let what = if raw.joints.iter().any(|j| j.name == joint.name) { "is fixed" } else { "does not exist" };
@@ -24,7 +27,7 @@ pub(crate) fn transmissions(raw: &RawRobot, model: &Model, report: &mut ImportRe
                 report.warnings.push(joint.site.warning(WarningKind::Transmission, message));
                 continue;
             }
-            let mechanical_reduction = joint.reduction.or(transmission.reduction).unwrap_or_else(|| {
+            let mechanical_reduction = joint.reduction.or(transmission.reduction()).unwrap_or_else(|| {
                 let message = "no <mechanicalReduction>; a reduction of 1 is assumed";
                 report.warnings.push(transmission.site.warning(WarningKind::Transmission, message));
                 1.0
@@ -48,6 +51,44 @@ pub(crate) fn transmissions(raw: &RawRobot, model: &Model, report: &mut ImportRe
         }
     }
     out
+}
+
+/// Warns about a transmission that couples several actuators or joints, which
+/// Lagrange does not model (one actuator per joint), saying what is used instead.
+fn warn_several(transmission: &RawTransmission, report: &mut ImportReport) {
+    let quoted = |names: Vec<&str>| names.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ");
+    let mut values: Vec<f64> = transmission.reductions.iter().map(|&(v, _)| v).collect();
+    values.dedup();
+    let actuators = &transmission.actuators;
+    if actuators.len() > 1 || values.len() > 1 {
+        let mut what = Vec::new();
+        if actuators.len() > 1 {
+            what.push(format!(
+                "{} <actuator>s ({})",
+                actuators.len(),
+                quoted(actuators.iter().map(String::as_str).collect())
+            ));
+        }
+        if values.len() > 1 {
+            let listed: Vec<String> = transmission.reductions.iter().map(|(v, place)| format!("{v} {place}")).collect();
+            what.push(format!("reductions {}", listed.join(", ")));
+        }
+        let rule = match transmission.reductions.first() {
+            Some((value, place)) => format!("the reduction {value} ({place}) is used for the joints without their own"),
+            None => "no reduction is given".to_string(),
+        };
+        let message = format!("{}; one actuator per joint is modelled: {rule}", what.join(" and "));
+        report.warnings.push(transmission.site.warning(WarningKind::Transmission, message));
+    }
+    if transmission.joints.len() > 1 {
+        let message = format!(
+            "drives {} joints ({}); each is imported as driven on its own, by its own <mechanicalReduction> \
+             or else the transmission's; the coupling between them is not modelled",
+            transmission.joints.len(),
+            quoted(transmission.joints.iter().map(|j| j.name.as_str()).collect())
+        );
+        report.warnings.push(transmission.site.warning(WarningKind::Transmission, message));
+    }
 }
 
 /// `model` with each driven joint's gear ratio set to its transmission's reduction

@@ -184,6 +184,28 @@ impl<'a, 'input> Reader<'a, 'input> {
         Ok(values)
     }
 
+    /// Attribute `name` as a finite number ≥ 0 \[`unit`\], if present; a negative one
+    /// is an [`ImportError::OutOfRange`].
+    pub(crate) fn non_negative_number(&self, node: Node, name: &str, unit: &str) -> Result<Option<f64>, ImportError> {
+        match self.number(node, name)? {
+            Some(value) if value < 0.0 => {
+                Err(self.out_of_range(node, name, value.to_string(), &format!("a value ≥ 0 {unit}")))
+            }
+            value => Ok(value),
+        }
+    }
+
+    /// The error for attribute `name` of `node`, whose `value` is not what `expected` says.
+    pub(crate) fn out_of_range(&self, node: Node, name: &str, value: String, expected: &str) -> ImportError {
+        ImportError::OutOfRange {
+            location: self.attribute_location(node, name),
+            element: label(node),
+            attribute: name.to_string(),
+            value,
+            expected: expected.to_string(),
+        }
+    }
+
     /// Attribute `name` as three numbers, `default` if absent.
     pub(crate) fn vector3(&self, node: Node, name: &str, default: Vector3<f64>) -> Result<Vector3<f64>, ImportError> {
         Ok(self.numbers::<3>(node, name)?.map_or(default, Vector3::from))

@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<!-- urdfdom reads a zero axis on a revolute joint; it has no direction -->
+<robot name="zero_axis_revolute">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="elbow" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>
+</robot>
