@@ -2,8 +2,11 @@
 
 use std::path::Path;
 
+use lagrange::simulate::{Command, Integrator, SimState, Simulator};
+use lagrange_cad::check::Severity;
 use lagrange_cad::urdf::{UrdfOptions, parse_str};
 use lagrange_cad::{Geometry, Robot, Warning, WarningKind};
+use nalgebra::{DVector, Vector3};
 
 fn import(text: &str) -> Robot {
     match parse_str(text, Path::new("/nowhere/w.urdf"), &UrdfOptions::default()) {
@@ -254,4 +257,158 @@ fn a_zero_reduction_leaves_the_gear_ratio_at_one() {
     assert_eq!(robot.model.joints()[0].actuator.armature(), 0.0);
     let w = only(&robot, WarningKind::Transmission, 5, 3);
     assert!(w.message.contains("a mechanical reduction of 0 cannot drive the joint; its gear ratio stays 1"), "{w}");
+}
+
+#[test]
+fn a_robot_without_name_is_named_after_the_file() {
+    // urdfdom refuses it; the meaning is clear.
+    let robot = import(&format!("<robot>\n  <link name=\"a\">{INERTIAL}</link>\n</robot>"));
+    let w = only(&robot, WarningKind::UnnamedRobot, 1, 1);
+    assert_eq!(
+        w.to_string(),
+        "/nowhere/w.urdf:1:1: <robot>: no `name` (urdfdom refuses such a file); the robot is called `w` after the file"
+    );
+    assert_eq!(robot.model.name(), "w");
+}
+
+#[test]
+fn a_texture_without_filename_is_ignored_with_a_note() {
+    // As the iCub and Romeo descriptions write it.
+    let text = "<robot name=\"r\">\n  <link name=\"a\">\n    <visual><geometry><box size=\"1 1 1\"/></geometry>\n\
+        \x20     <material name=\"metal\"><texture/><color rgba=\"0 0 0 1\"/></material></visual>\n  </link>\n</robot>";
+    let robot = import(text);
+    let w = only(&robot, WarningKind::EmptyElement, 4, 30);
+    assert_eq!(
+        w.to_string(),
+        "/nowhere/w.urdf:4:30: <texture> in <material name=\"metal\">: a <texture> without `filename` names no texture; ignored"
+    );
+    assert_eq!(w.kind.severity(), Severity::Note);
+    let metal = robot.material("metal").expect("defined by its colour");
+    assert_eq!((metal.color, metal.texture.as_deref()), (Some([0.0, 0.0, 0.0, 1.0]), None));
+    assert_eq!(robot.visuals[0].material.as_deref(), Some("metal"));
+}
+
+/// The `NoLimitValue` warnings of `robot`, as displayed.
+fn no_limit_warnings(robot: &Robot) -> Vec<String> {
+    robot.report.of_kind(WarningKind::NoLimitValue).map(|w| w.to_string()).collect()
+}
+
+#[test]
+fn effort_and_velocity_of_zero_or_less_are_no_limit() {
+    let joint = "  <joint name=\"elbow\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n    <limit lower=\"-1\" upper=\"1\" effort=\"0\" velocity=\"-2\"/></joint>";
+    let robot = import(&arm(joint));
+    assert_eq!(
+        no_limit_warnings(&robot),
+        [
+            "/nowhere/w.urdf:5:5: <limit> in <joint name=\"elbow\">: joint `elbow`: effort=\"0\" (N m) is no limit; imported with no effort limit",
+            "/nowhere/w.urdf:5:5: <limit> in <joint name=\"elbow\">: joint `elbow`: velocity=\"-2\" (rad/s) is no limit; imported with no velocity limit",
+        ]
+    );
+    let elbow = &robot.model.joints()[0];
+    assert_eq!((elbow.effort_limit, elbow.velocity_limit), (None, None));
+    assert!(elbow.limits.expect("position limits kept").enforced);
+    // A prismatic joint's are in N and m/s; a negative effort (which made the
+    // simulator's clamp panic) is no limit either.
+    let slider = joint.replace("revolute", "prismatic").replace("effort=\"0\"", "effort=\"-3\"");
+    let warnings = no_limit_warnings(&import(&arm(&slider)));
+    assert!(warnings[0].ends_with("joint `elbow`: effort=\"-3\" (N) is no limit; imported with no effort limit"));
+    assert!(warnings[1].ends_with("joint `elbow`: velocity=\"-2\" (m/s) is no limit; imported with no velocity limit"));
+    // Positive values are limits; a fixed joint's are not checked (they mean nothing).
+    let fine = joint.replace("effort=\"0\" velocity=\"-2\"", "effort=\"30\" velocity=\"2\"");
+    let robot = import(&arm(&fine));
+    assert_eq!((robot.model.joints()[0].effort_limit, robot.model.joints()[0].velocity_limit), (Some(30.0), Some(2.0)));
+    assert!(no_limit_warnings(&robot).is_empty());
+    assert!(no_limit_warnings(&import(&arm(&joint.replace("revolute", "fixed")))).is_empty());
+}
+
+#[test]
+fn a_limit_without_effort_or_velocity_has_none_with_a_warning() {
+    // urdfdom refuses such a <limit>; the meaning is clear.
+    let joint = "  <joint name=\"elbow\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n    <limit lower=\"-1\" upper=\"1\"/></joint>";
+    let robot = import(&arm(joint));
+    assert_eq!(
+        no_limit_warnings(&robot),
+        [
+            "/nowhere/w.urdf:5:5: <limit> in <joint name=\"elbow\">: joint `elbow`: no `effort` (urdfdom refuses a <limit> without it); imported with no effort limit",
+            "/nowhere/w.urdf:5:5: <limit> in <joint name=\"elbow\">: joint `elbow`: no `velocity` (urdfdom refuses a <limit> without it); imported with no velocity limit",
+        ]
+    );
+    assert_eq!(robot.model.joints()[0].effort_limit, None);
+}
+
+#[test]
+fn the_bundled_double_pendulum_with_effort_zero_is_driven() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/data/reference/double_pendulum.urdf");
+    let robot = lagrange_cad::urdf::load(&path, &UrdfOptions::default()).expect("opens");
+    let places: Vec<(u32, u32)> = robot
+        .report
+        .of_kind(WarningKind::NoLimitValue)
+        .filter_map(|w| w.location.as_ref().map(|l| (l.line, l.column)))
+        .collect();
+    assert_eq!(places, [(99, 5), (99, 5), (159, 5), (159, 5)]);
+    assert!(robot.model.joints().iter().all(|j| j.effort_limit.is_none()));
+    // Without gravity, a torque on joint 1 accelerates it (an effort limit of 0
+    // would have cancelled the command).
+    let model = robot.model.with_gravity(Vector3::zeros());
+    let mut sim = Simulator::new(model, Integrator::Rk4, 1e-3).expect("a simulator");
+    sim.set_command(0, Command::Torque(1.0)).expect("joint 0");
+    let mut state = SimState::at_rest(DVector::zeros(2));
+    for _ in 0..10 {
+        sim.step(&mut state).expect("a finite step");
+    }
+    assert!(state.qd[0] > 0.0, "{}", state.qd);
+}
+
+#[test]
+fn a_non_unit_axis_is_normalised_with_a_note() {
+    let joint = "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n    <axis xyz=\"0 0 2\"/></joint>";
+    let robot = import(&arm(joint));
+    let w = only(&robot, WarningKind::AxisNormalised, 5, 5);
+    assert_eq!(
+        w.to_string(),
+        "/nowhere/w.urdf:5:5: <axis> in <joint name=\"j\">: the axis \"0 0 2\" has length 2; normalised to (0, 0, 1)"
+    );
+    assert_eq!(w.kind.severity(), Severity::Note);
+    assert_eq!(robot.model.joints()[0].axis, Vector3::z_axis());
+    // 1/√2 written to 6 digits is a unit axis: no note.
+    let written = joint.replace("0 0 2", "0 0.707107 0.707107");
+    assert_eq!(import(&arm(&written)).report.of_kind(WarningKind::AxisNormalised).count(), 0);
+    // A fixed joint's axis is ignored.
+    assert_eq!(import(&arm(&joint.replace("continuous", "fixed"))).report.warnings.len(), 0);
+}
+
+#[test]
+fn a_collisions_material_is_ignored_silently_as_urdfdom_does() {
+    let text = format!(
+        "<robot name=\"r\">\n  <link name=\"a\">{INERTIAL}<collision><geometry><box size=\"1 1 1\"/></geometry><material name=\"grey\"/></collision></link>\n</robot>"
+    );
+    assert_eq!(import(&text).report.warnings, []);
+}
+
+#[test]
+fn transmissions_of_several_actuators_or_joints_state_the_rule() {
+    let text = format!(
+        "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\">{INERTIAL}</link>\n  <link name=\"c\">{INERTIAL}</link>\n\
+        \x20 <joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n\
+        \x20 <joint name=\"j2\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/></joint>\n\
+        \x20 <transmission name=\"diff\"><actuator name=\"m1\"><mechanicalReduction>-1</mechanicalReduction></actuator>\
+        <actuator name=\"m2\"><mechanicalReduction>1</mechanicalReduction></actuator>\
+        <joint name=\"j1\"/><joint name=\"j2\"><mechanicalReduction>30</mechanicalReduction></joint></transmission>\n\
+        \x20 <transmission name=\"both\"><mechanicalReduction>50</mechanicalReduction><joint name=\"j1\"/>\
+        <actuator name=\"m3\"><mechanicalReduction>20</mechanicalReduction></actuator></transmission>\n</robot>"
+    );
+    let robot = import(&text);
+    let warnings: Vec<String> = robot.report.of_kind(WarningKind::Transmission).map(|w| w.to_string()).collect();
+    assert_eq!(
+        warnings,
+        [
+            "/nowhere/w.urdf:7:3: <transmission name=\"diff\">: 2 <actuator>s (`m1`, `m2`) and reductions -1 in <actuator name=\"m1\">, 1 in <actuator name=\"m2\">; one actuator per joint is modelled: the reduction -1 (in <actuator name=\"m1\">) is used for the joints without their own",
+            "/nowhere/w.urdf:7:3: <transmission name=\"diff\">: drives 2 joints (`j1`, `j2`); each is imported as driven on its own, by its own <mechanicalReduction> or else the transmission's; the coupling between them is not modelled",
+            "/nowhere/w.urdf:8:3: <transmission name=\"both\">: reductions 50 directly inside, 20 in <actuator name=\"m3\">; one actuator per joint is modelled: the reduction 50 (directly inside) is used for the joints without their own",
+            "/nowhere/w.urdf:8:74: <joint name=\"j1\">: joint `j1` is already driven by transmission `diff` (reduction -1); this reduction 50 replaces it",
+        ]
+    );
+    let got: Vec<(&str, &str, f64)> =
+        robot.transmissions.iter().map(|t| (t.name.as_str(), t.joint.as_str(), t.mechanical_reduction)).collect();
+    assert_eq!(got, [("diff", "j1", -1.0), ("diff", "j2", 30.0), ("both", "j1", 50.0)]);
 }
