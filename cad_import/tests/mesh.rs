@@ -141,6 +141,39 @@ fn the_scale_is_applied_and_a_mirroring_scale_keeps_the_triangles_outward() {
 }
 
 #[test]
+fn a_mirrored_mesh_has_the_mass_properties_of_the_original_reflected() {
+    // A cube (STL) and an asymmetric tetrahedron (OBJ), both off the origin, read with
+    // the identity scale and with each mirroring scale (one or three negative factors
+    // mirror; two are a rotation by half a turn).
+    let tetrahedron =
+        "v 0.1 0.2 0.3\nv 1.3 0.1 0.2\nv 0.4 1.1 0.1\nv 0.3 0.5 0.9\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+    let cube: Vec<_> = box_triangles(Vector3::new(1.0, 2.0, 3.0))
+        .into_iter()
+        .map(|t| t.map(|p| p + Vector3::new(0.5, 0.25, 1.0)))
+        .collect();
+    let files = [scratch("mirror_tetra.obj", tetrahedron), scratch("mirror_cube.stl", binary_stl(&cube))];
+    let rho = 1000.0;
+    for path in &files {
+        let original = read(path, 1.0);
+        let plain = original.mass_properties(Amount::Density(rho)).unwrap();
+        assert!(original.signed_volume() > 0.0);
+        for reflection in [Vector3::new(-1.0, 1.0, 1.0), Vector3::new(1.0, -1.0, 1.0), Vector3::new(-1.0, -1.0, -1.0)] {
+            let mirrored = mesh::read(path, reflection).unwrap();
+            assert_eq!(mirrored.open_edges(), 0);
+            // The triangles were turned over: the volume is positive and equal.
+            assert!((mirrored.signed_volume() - original.signed_volume()).abs() < 1e-12, "{reflection}");
+            let solid = mirrored.mass_properties(Amount::Density(rho)).unwrap();
+            assert!((solid.mass - plain.mass).abs() < 1e-9 * plain.mass);
+            let r = Matrix3::from_diagonal(&reflection);
+            assert!((solid.com - r * plain.com).norm() < 1e-6, "{} vs {}", solid.com, r * plain.com);
+            // The tensor of the reflected solid is R I Rᵀ (products with one flipped axis change sign).
+            assert_close(&solid.inertia_com, &(r * plain.inertia_com * r.transpose()), F32_REL);
+            assert!(solid.inertia_com.symmetric_eigenvalues().min() > 0.0);
+        }
+    }
+}
+
+#[test]
 fn an_obj_tetrahedron_matches_the_divergence_theorem_and_moves_with_its_origin() {
     let text = "# a tetrahedron\nv 0.1 0.2 0.3\nv 1.3 0.1 0.2\nv 0.4 1.1 0.1\nv 0.3 0.5 0.9\n\
                 f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
