@@ -9,8 +9,9 @@
 //! the row the import gives, to compare with the table.
 //!
 //! Every file that opens is then simulated (1000 steps under zero torque, 1000 under
-//! the PD controller holding the initial pose): no panic, and for a physically valid
-//! model (no massless moving body, no impossible inertia) a finite state throughout.
+//! the PD controller holding the initial pose): no panic, and a finite state
+//! throughout, except for the physically invalid models listed in [`DIVERGES`]
+//! (which must stop with a clean error).
 
 use std::collections::BTreeSet;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -671,6 +672,19 @@ fn simulate(model: &Model) -> Result<(), String> {
     Ok(())
 }
 
+/// The corpus robots whose simulation stops with a clean error (a non-finite state),
+/// and why; each must be physically invalid. Every other robot that opens stays finite.
+const DIVERGES: &[(&str, &str)] = &[
+    (
+        "example-robot-data/robots/romeo_description/urdf/romeo.urdf",
+        "24 massless moving bodies (the finger links, mass 0): a singular mass matrix",
+    ),
+    (
+        "example-robot-data/robots/romeo_description/urdf/romeo_laas_small.urdf",
+        "2 massless moving bodies (the grippers, no <inertial>): a singular mass matrix",
+    ),
+];
+
 #[test]
 fn no_corpus_robot_panics_in_the_simulator_and_valid_ones_stay_finite() {
     let mut files = BTreeSet::new();
@@ -681,9 +695,12 @@ fn no_corpus_robot_panics_in_the_simulator_and_valid_ones_stay_finite() {
         let Ok(robot) = load(&corpus().join(file), &UrdfOptions::default()) else { continue };
         let valid = robot.report.of_kind(WarningKind::MasslessMovingLink).count() == 0
             && robot.report.of_kind(WarningKind::InertiaDefect).count() == 0;
+        let diverges = DIVERGES.iter().any(|(f, _)| f == file);
         match catch_unwind(AssertUnwindSafe(|| simulate(&robot.model))) {
             Err(_) => problems.push(format!("{file}: the simulator panicked (nv = {})", robot.model.nv())),
             Ok(Err(e)) if valid => problems.push(format!("{file}: a valid model diverged: {e}")),
+            Ok(Err(e)) if !diverges => problems.push(format!("{file}: diverged, not listed in DIVERGES: {e}")),
+            Ok(Ok(())) if diverges => problems.push(format!("{file}: listed in DIVERGES but stays finite")),
             Ok(_) => {}
         }
         simulated += 1;
