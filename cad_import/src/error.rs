@@ -156,7 +156,7 @@ pub enum ImportError {
         /// The element.
         element: String,
         /// The attribute.
-        attribute: String,
+        attribute: &'static str,
         /// The value as read (a vector as written).
         value: String,
         /// What it may be, with its unit.

@@ -334,7 +334,7 @@ fn negative_damping_and_friction_point_at_the_attribute() {
             "bad.urdf:6:15: <dynamics> in <joint name=\"j\">: attribute `damping` is -0.5; expected a value ≥ 0 N m s/rad",
         ],
     );
-    assert!(matches!(e, ImportError::OutOfRange { ref attribute, .. } if attribute == "damping"));
+    assert!(matches!(e, ImportError::OutOfRange { attribute: "damping", .. }));
     check(
         &with_joint(&dynamics("damping=\"0.5\" friction=\"-2\"", "prismatic")),
         6,
@@ -393,7 +393,7 @@ fn a_mesh_scale_with_a_zero_factor_points_at_the_scale() {
             "<mesh> in <link name=\"b\">: attribute `scale` is \"1 0 1\"; expected three non-zero factors (a negative one mirrors the mesh)",
         ],
     );
-    assert!(matches!(e, ImportError::OutOfRange { ref attribute, .. } if attribute == "scale"));
+    assert!(matches!(e, ImportError::OutOfRange { attribute: "scale", .. }));
     let collision = mesh.replace("visual", "collision").replace("1 0 1", "0.001 0.001 -0.0");
     check(&with_link(&collision), 4, 49, &["attribute `scale` is \"0.001 0.001 -0.0\"; expected three non-zero"]);
     // A negative factor mirrors the mesh: accepted.

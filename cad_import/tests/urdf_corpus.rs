@@ -605,6 +605,7 @@ fn check_missing_meshes(robot: &Robot, expected: usize) -> Result<(), String> {
 }
 
 #[test]
+#[allow(clippy::result_large_err)] // the crate's error type, as returned by the readers
 fn the_table_covers_every_corpus_file_and_each_import_gives_its_row() {
     let mut files = BTreeSet::new();
     urdf_files(&corpus(), &mut files);

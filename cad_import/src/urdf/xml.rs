@@ -186,7 +186,12 @@ impl<'a, 'input> Reader<'a, 'input> {
 
     /// Attribute `name` as a finite number ≥ 0 \[`unit`\], if present; a negative one
     /// is an [`ImportError::OutOfRange`].
-    pub(crate) fn non_negative_number(&self, node: Node, name: &str, unit: &str) -> Result<Option<f64>, ImportError> {
+    pub(crate) fn non_negative_number(
+        &self,
+        node: Node,
+        name: &'static str,
+        unit: &str,
+    ) -> Result<Option<f64>, ImportError> {
         match self.number(node, name)? {
             Some(value) if value < 0.0 => {
                 Err(self.out_of_range(node, name, value.to_string(), &format!("a value ≥ 0 {unit}")))
@@ -196,11 +201,11 @@ impl<'a, 'input> Reader<'a, 'input> {
     }
 
     /// The error for attribute `name` of `node`, whose `value` is not what `expected` says.
-    pub(crate) fn out_of_range(&self, node: Node, name: &str, value: String, expected: &str) -> ImportError {
+    pub(crate) fn out_of_range(&self, node: Node, name: &'static str, value: String, expected: &str) -> ImportError {
         ImportError::OutOfRange {
             location: self.attribute_location(node, name),
             element: label(node),
-            attribute: name.to_string(),
+            attribute: name,
             value,
             expected: expected.to_string(),
         }
