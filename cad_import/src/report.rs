@@ -74,6 +74,9 @@ pub enum WarningKind {
     NoLimitValue,
     /// A joint axis that is not a unit vector was normalised (a note).
     AxisNormalised,
+    /// The `<robot>`'s `version` is not one urdfdom reads (1.0 to 1.2); the file is
+    /// read as those are.
+    UrdfVersion,
     /// An element that says nothing (a `<texture>` without `filename`) was ignored
     /// (a note).
     EmptyElement,

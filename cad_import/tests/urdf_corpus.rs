@@ -442,6 +442,7 @@ const TABLE: &[(&str, Outcome)] = &[
         "example-robot-data/robots/z1_description/urdf/z1.urdf",
         Opens { dof: 7, missing_meshes: 11, warnings: "NoInertial 28:3" },
     ),
+    ("handwritten/colour_of_three_numbers.urdf", Opens { dof: 0, missing_meshes: 0, warnings: "Material 4:26 5:177" }),
     (
         "handwritten/floating_joint.urdf",
         Refused {
@@ -484,7 +485,12 @@ const TABLE: &[(&str, Outcome)] = &[
     ),
     ("handwritten/revolute_without_limit.urdf", Opens { dof: 1, missing_meshes: 0, warnings: "MissingLimits 6:3" }),
     ("handwritten/texture_without_filename.urdf", Opens { dof: 0, missing_meshes: 0, warnings: "EmptyElement 4:26" }),
+    (
+        "handwritten/transmission_without_names.urdf",
+        Opens { dof: 1, missing_meshes: 0, warnings: "Transmission 7:3 7:38" },
+    ),
     ("handwritten/unnamed_robot.urdf", Opens { dof: 0, missing_meshes: 0, warnings: "UnnamedRobot 3:1" }),
+    ("handwritten/urdf_version_2.urdf", Opens { dof: 0, missing_meshes: 0, warnings: "UrdfVersion 3:1" }),
     ("handwritten/zero_axis_fixed.urdf", Opens { dof: 0, missing_meshes: 0, warnings: "" }),
     (
         "handwritten/zero_axis_revolute.urdf",

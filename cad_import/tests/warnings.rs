@@ -412,3 +412,51 @@ fn transmissions_of_several_actuators_or_joints_state_the_rule() {
         robot.transmissions.iter().map(|t| (t.name.as_str(), t.joint.as_str(), t.mechanical_reduction)).collect();
     assert_eq!(got, [("diff", "j1", -1.0), ("diff", "j2", 30.0), ("both", "j1", 50.0)]);
 }
+
+#[test]
+fn a_colour_of_three_numbers_is_ignored_with_a_warning() {
+    // urdfdom reads it without a word; the other material values stay.
+    let text = "<robot name=\"r\">\n  <material name=\"m\">\n    <color rgba=\"1 1 1\"/><texture filename=\"m.png\"/>\n  </material>\n  <link name=\"a\"/>\n</robot>";
+    let robot = import(text);
+    let w = only(&robot, WarningKind::Material, 3, 5);
+    assert_eq!(
+        w.to_string(),
+        "/nowhere/w.urdf:3:5: <color> in <material name=\"m\">: rgba \"1 1 1\" has 3 numbers; expected 4 (red, green, blue, alpha); the colour is ignored"
+    );
+    let m = robot.material("m").expect("defined by its texture");
+    assert_eq!((m.color, m.texture.as_deref()), (None, Some("m.png")));
+}
+
+#[test]
+fn transmissions_and_their_joints_without_names() {
+    // urdfdom does not read transmissions: a missing name is no reason to refuse the file.
+    let text = format!(
+        "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\">{INERTIAL}</link>\n\
+        \x20 <joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n\
+        \x20 <transmission><joint name=\"j1\"/><joint/><mechanicalReduction>9</mechanicalReduction></transmission>\n</robot>"
+    );
+    let robot = import(&text);
+    let warnings: Vec<String> = robot.report.of_kind(WarningKind::Transmission).map(|w| w.to_string()).collect();
+    assert_eq!(
+        warnings,
+        [
+            "/nowhere/w.urdf:5:3: <transmission>: no `name`; called `transmission0` (its place in the file)",
+            "/nowhere/w.urdf:5:35: <joint>: a <joint> without `name` names no joint; ignored",
+        ]
+    );
+    let got: Vec<(&str, &str, f64)> =
+        robot.transmissions.iter().map(|t| (t.name.as_str(), t.joint.as_str(), t.mechanical_reduction)).collect();
+    assert_eq!(got, [("transmission0", "j1", 9.0)]);
+}
+
+#[test]
+fn a_urdf_version_urdfdom_does_not_read_is_warned_about() {
+    let robot = import(&format!("<robot name=\"r\" version=\"2.0\">\n  <link name=\"a\">{INERTIAL}</link>\n</robot>"));
+    let w = only(&robot, WarningKind::UrdfVersion, 1, 1);
+    assert_eq!(w.message, "URDF version `2.0`: urdfdom reads 1.0 to 1.2 and refuses others; read as those are");
+    for known in ["1.0", "1.1", "1.2"] {
+        let robot =
+            import(&format!("<robot name=\"r\" version=\"{known}\"><link name=\"a\">{INERTIAL}</link></robot>"));
+        assert_eq!(robot.report.warnings, []);
+    }
+}

@@ -174,6 +174,7 @@ pub(crate) fn read(
     let mut repeatable = vec!["link", "joint", "material", "transmission"];
     repeatable.extend(IGNORED_ROBOT_CHILDREN);
     r.expect_only(root, &["name", "version"], &[], &repeatable);
+    check_version(&mut r, root);
     let name = match root.attribute("name") {
         Some(name) => name.to_string(),
         None => {
@@ -198,12 +199,29 @@ pub(crate) fn read(
             "link" => robot.links.push(read_link(&mut r, node)?),
             "joint" => robot.joints.push(read_joint(&mut r, node)?),
             "material" => robot.materials.push(read_material(&mut r, node, true)?),
-            "transmission" => robot.transmissions.push(read_transmission(&mut r, node)?),
+            "transmission" => {
+                let transmission = read_transmission(&mut r, node, robot.transmissions.len())?;
+                robot.transmissions.push(transmission);
+            }
             // Ignored, or already reported by `expect_only`.
             _ => {}
         }
     }
     Ok((robot, r.warnings))
+}
+
+/// The URDF versions urdfdom reads (it refuses a file of another).
+const KNOWN_VERSIONS: [&str; 3] = ["1.0", "1.1", "1.2"];
+
+/// Warns about a `version` of `<robot>` that urdfdom does not know; the file is read
+/// as this reader reads 1.0 to 1.2.
+fn check_version(r: &mut Reader, root: Node) {
+    let Some(version) = root.attribute("version") else { return };
+    if !KNOWN_VERSIONS.contains(&version.trim()) {
+        let message =
+            format!("URDF version `{version}`: urdfdom reads 1.0 to 1.2 and refuses others; read as those are");
+        r.warn(root, WarningKind::UrdfVersion, message);
+    }
 }
 
 /// The file's name up to its first `.` (`ur3` for `ur3.urdf.xacro`), `robot` if empty.
@@ -494,7 +512,18 @@ fn read_material(r: &mut Reader, node: Node, named: bool) -> Result<RawMaterial,
     let color = match child(node, "color") {
         Some(n) => {
             r.expect_only(n, &["rgba"], &[], &[]);
-            Some(r.required_numbers::<4>(n, "rgba")?)
+            let text = r.required_attribute(n, "rgba")?;
+            let count = text.split_whitespace().count();
+            if count == 4 {
+                Some(r.required_numbers::<4>(n, "rgba")?)
+            } else {
+                // urdfdom reads such a file without a word.
+                let message = format!(
+                    "rgba \"{text}\" has {count} numbers; expected 4 (red, green, blue, alpha); the colour is ignored"
+                );
+                r.warn(n, WarningKind::Material, message);
+                None
+            }
         }
         None => None,
     };
@@ -512,9 +541,20 @@ fn read_material(r: &mut Reader, node: Node, named: bool) -> Result<RawMaterial,
     Ok(RawMaterial { site: r.site(node), name: name.to_string(), color, texture })
 }
 
-fn read_transmission(r: &mut Reader, node: Node) -> Result<RawTransmission, ImportError> {
+/// The `<transmission>` that is the `index`th of the robot (counted from 0). urdfdom
+/// does not read transmissions, so a missing name is only warned about (the
+/// transmission is called `transmission{index}`), and a `<joint>` without a name is
+/// ignored with a warning.
+fn read_transmission(r: &mut Reader, node: Node, index: usize) -> Result<RawTransmission, ImportError> {
     r.expect_only(node, &["name", "type"], &["type", "mechanicalReduction"], &["joint", "actuator"]);
-    let name = r.required_attribute(node, "name")?.to_string();
+    let name = match node.attribute("name") {
+        Some(name) => name.to_string(),
+        None => {
+            let name = format!("transmission{index}");
+            r.warn(node, WarningKind::Transmission, format!("no `name`; called `{name}` (its place in the file)"));
+            name
+        }
+    };
     let mut reductions = Vec::new();
     if let Some(n) = child(node, "mechanicalReduction") {
         reductions.push((r.text_number(n)?, "directly inside".to_string()));
@@ -530,9 +570,13 @@ fn read_transmission(r: &mut Reader, node: Node) -> Result<RawTransmission, Impo
     let mut joints = Vec::new();
     for joint in children(node, "joint") {
         r.expect_only(joint, &["name"], &["mechanicalReduction"], &["hardwareInterface"]);
+        let Some(joint_name) = joint.attribute("name") else {
+            r.warn(joint, WarningKind::Transmission, "a <joint> without `name` names no joint; ignored");
+            continue;
+        };
         joints.push(RawTransmissionJoint {
             site: r.site(joint),
-            name: r.required_attribute(joint, "name")?.to_string(),
+            name: joint_name.to_string(),
             reduction: child(joint, "mechanicalReduction").map(|n| r.text_number(n)).transpose()?,
         });
     }

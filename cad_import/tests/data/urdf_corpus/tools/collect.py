@@ -74,8 +74,9 @@ def main() -> None:
         prefix = site / "cmeel.prefix"
         robots = prefix / "share" / PACKAGE / "robots"
         out = CORPUS / PACKAGE
-        if out.exists():
-            shutil.rmtree(out)
+        # SOURCE.md, written by hand, stays.
+        if (out / "robots").exists():
+            shutil.rmtree(out / "robots")
         for urdf in sorted(robots.glob("*/**/*.urdf")):
             description = robots / urdf.relative_to(robots).parts[0]
             if description.name in EXCLUDED:
