@@ -134,7 +134,7 @@ fn mimic_joints_are_independent_with_a_warning() {
 #[test]
 fn unknown_elements_and_attributes_are_reported_but_ignore_list_is_silent() {
     let text = format!(
-        "<robot name=\"r\">\n  <gazebo reference=\"a\"><material>Gazebo/Grey</material></gazebo>\n\
+        "<robot name=\"r\">\n  <gazebo reference=\"a\"><material>Gazebo/Grey</material></gazebo><sensor name=\"imu\" type=\"imu\"/>\n\
         \x20 <xacro:include xmlns:xacro=\"http://www.ros.org/wiki/xacro\" filename=\"x.xacro\"/>\n  <link name=\"a\" colour=\"red\">{INERTIAL}<sensor/></link>\n  <link name=\"b\">{INERTIAL}</link>\n\
         \x20 <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/><calibration rising=\"0\"/><safety_controller k_velocity=\"1\"/></joint>\n</robot>"
     );

@@ -15,7 +15,7 @@
 //! a macro body, into the body); `first_line` of [`ImportError::DuplicateName`] is
 //! the line in the first element's own file. Warnings of the expansion come first.
 //!
-//! Ignored on purpose, without a warning: `<gazebo>` under `<robot>`,
+//! Ignored on purpose, without a warning: `<gazebo>` and `<sensor>` under `<robot>`,
 //! `<calibration>` and `<safety_controller>` under `<joint>`, and `<material>` under
 //! `<collision>`. Any other element or attribute the reader does not know gives a
 //! warning.

@@ -9,7 +9,7 @@
 //! what it refuses though the meaning is clear (a `<robot>` without `name`, a
 //! `<limit>` without `effort`) is read with a warning.
 //!
-//! Ignored on purpose, without a warning: `<gazebo>` under `<robot>`, and
+//! Ignored on purpose, without a warning: `<gazebo>` and `<sensor>` under `<robot>`, and
 //! `<calibration>` and `<safety_controller>` under `<joint>` (they do not affect
 //! the dynamics), and `<material>` under `<collision>` (urdfdom ignores it too). Every other element or attribute the reader does not know
 //! gives an [`WarningKind::UnknownElement`] or [`WarningKind::UnknownAttribute`]
@@ -25,8 +25,9 @@ use super::xml::{Reader, Site, child, children};
 use crate::xacro::Origins;
 use crate::{Geometry, ImportError, Warning, WarningKind};
 
-/// Children of `<robot>` that are ignored without a warning.
-const IGNORED_ROBOT_CHILDREN: [&str; 1] = ["gazebo"];
+/// Children of `<robot>` that are ignored without a warning: simulator extensions and
+/// sensors (urdfdom's model reader skips both; neither affects the dynamics).
+const IGNORED_ROBOT_CHILDREN: [&str; 2] = ["gazebo", "sensor"];
 /// Children of `<joint>` that are ignored without a warning.
 const IGNORED_JOINT_CHILDREN: [&str; 2] = ["calibration", "safety_controller"];
 
