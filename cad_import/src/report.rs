@@ -68,9 +68,9 @@ pub enum WarningKind {
     /// The `<robot>` has no `name` (urdfdom refuses such a file); the file's name
     /// without its extensions is used.
     UnnamedRobot,
-    /// A `<limit>`'s `effort` or `velocity` is ≤ 0, which URDF tools read as "no
-    /// limit": it is imported as no limit (an effort limit of 0 would cancel every
-    /// command).
+    /// A moving joint's `<limit>` has no `effort` or `velocity` (urdfdom refuses
+    /// that), or one ≤ 0, which URDF tools read as "no limit": it is imported as no
+    /// limit (an effort limit of 0 would cancel every command).
     NoLimitValue,
     /// A joint axis that is not a unit vector was normalised (a note).
     AxisNormalised,

@@ -9,11 +9,11 @@
 //! what it refuses though the meaning is clear (a `<robot>` without `name`, a
 //! `<limit>` without `effort`) is read with a warning.
 //!
-//! Ignored on purpose, without a warning: `<gazebo>` and `<sensor>` under `<robot>`, and
-//! `<calibration>` and `<safety_controller>` under `<joint>` (they do not affect
-//! the dynamics), and `<material>` under `<collision>` (urdfdom ignores it too). Every other element or attribute the reader does not know
-//! gives an [`WarningKind::UnknownElement`] or [`WarningKind::UnknownAttribute`]
-//! warning.
+//! Ignored on purpose, without a warning: `<gazebo>` and `<sensor>` under
+//! `<robot>`, `<calibration>` and `<safety_controller>` under `<joint>` (they do not
+//! affect the dynamics), and `<material>` under `<collision>` (urdfdom ignores it
+//! too). Every other element or attribute the reader does not know gives an
+//! [`WarningKind::UnknownElement`] or [`WarningKind::UnknownAttribute`] warning.
 
 use std::path::Path;
 
