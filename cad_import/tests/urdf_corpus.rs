@@ -13,7 +13,7 @@
 //! throughout, except for the physically invalid models listed in [`DIVERGES`]
 //! (which must stop with a clean error).
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::{Path, PathBuf};
 
@@ -534,6 +534,23 @@ const TABLE: &[(&str, Outcome)] = &[
     ("icub-models/robots/left_wrist_mk2/model.urdf", Opens { dof: 3, missing_meshes: 8, warnings: "" }),
 ];
 
+/// `manifest.tsv`: each file → (its moving joints, its meshes), as `tools/collect.py`
+/// counted them from the XML.
+fn manifest_counts() -> BTreeMap<String, (usize, usize)> {
+    let text = std::fs::read_to_string(corpus().join("manifest.tsv")).expect("manifest.tsv");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split('\t').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).expect("a manifest column");
+    let (file, moving, meshes) = (column("file"), column("moving_joints"), column("meshes"));
+    lines
+        .map(|line| {
+            let cells: Vec<&str> = line.split('\t').collect();
+            let number = |i: usize| cells[i].parse::<usize>().expect("a count");
+            (cells[file].to_string(), (number(moving), number(meshes)))
+        })
+        .collect()
+}
+
 /// The `.urdf` files below `dir`, relative to the corpus, sorted.
 fn urdf_files(dir: &Path, out: &mut BTreeSet<String>) {
     for entry in std::fs::read_dir(dir).expect("the corpus folder") {
@@ -651,6 +668,23 @@ fn the_table_covers_every_corpus_file_and_each_import_gives_its_row() {
         problems.push(format!("a row for {file}, which is not in the corpus"));
     }
     assert_eq!(listed.len(), TABLE.len(), "a file has two rows");
+    // The manifest lists every file; what opens has the moving joints and the meshes
+    // the XML has (each mesh missing: the corpus keeps no mesh).
+    let counts = manifest_counts();
+    assert_eq!(
+        counts.keys().cloned().collect::<BTreeSet<_>>(),
+        files,
+        "manifest.tsv is out of date: run tools/collect.py"
+    );
+    for (file, expected) in TABLE {
+        if let (Opens { dof, missing_meshes, .. }, Some(&(moving, meshes))) = (expected, counts.get(*file)) {
+            if (*dof, *missing_meshes) != (moving, meshes) {
+                problems.push(format!(
+                    "{file}: the row says {dof} dof and {missing_meshes} missing meshes; the XML has {moving} moving joints and {meshes} meshes"
+                ));
+            }
+        }
+    }
     for (file, expected) in TABLE.iter().filter(|(f, _)| files.contains(*f)) {
         let result = catch_unwind(|| load(&corpus().join(file), &UrdfOptions::default()));
         let Ok(result) = result else {

@@ -6,8 +6,9 @@ PyPI into a scratch virtual environment, copies the chosen expanded `.urdf` file
 (not the meshes) with the licence and README of their description into this
 folder, and writes `manifest.tsv`: one row per `.urdf` of the corpus (the
 packages' and the hand-written ones in `handwritten/`) with its package, licence
-and urdfdom's verdict (`check_urdf` exit status and the first error or warning it
-logs).
+urdfdom's verdict (`check_urdf` exit status and the first error or warning it
+logs), and, counted here from the XML, its moving joints and meshes (the Rust test
+checks its import against both).
 
     python3 cad_import/tests/data/urdf_corpus/tools/collect.py
 
@@ -21,6 +22,7 @@ import subprocess
 import sys
 import tempfile
 import venv
+import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -103,6 +105,16 @@ def verdict(check_urdf: Path, lib: Path, urdf: Path) -> tuple[int, str]:
     return run.returncode, (said[0] if said else "")
 
 
+def counts(urdf: Path) -> tuple[int, int]:
+    """The moving joints (revolute, continuous, prismatic) and the meshes of the
+    links' visuals and collisions, counted from the XML."""
+    robot = ElementTree.parse(urdf).getroot()
+    moving = sum(j.get("type") in ("revolute", "continuous", "prismatic") for j in robot.findall("joint"))
+    meshes = sum(1 for link in robot.findall("link") for shape in link if shape.tag in ("visual", "collision")
+                 for geometry in shape.findall("geometry")[:1] for first in list(geometry)[:1] if first.tag == "mesh")
+    return moving, meshes
+
+
 def collect(package: Package, scratch: Path, site: Path) -> None:
     """Copies the package's chosen `.urdf` files, with their READMEs and licences."""
     (robots,) = scratch.glob(package.robots)
@@ -141,9 +153,10 @@ def main() -> None:
                 name = f"{package.name} {package.version}"
                 licence = package.licence or readme_licence(CORPUS / package.name / "robots" / inside.parts[2])
             status, message = verdict(prefix / "bin" / "check_urdf", prefix / "lib", urdf)
-            rows.append((str(inside), name, licence, str(status), message))
+            moving, meshes = counts(urdf)
+            rows.append((str(inside), name, licence, str(status), message, str(moving), str(meshes)))
         with open(CORPUS / "manifest.tsv", "w", encoding="utf-8") as manifest:
-            manifest.write("file\tpackage\tlicence\turdfdom_exit\turdfdom_message\n")
+            manifest.write("file\tpackage\tlicence\turdfdom_exit\turdfdom_message\tmoving_joints\tmeshes\n")
             for row in rows:
                 manifest.write("\t".join(row) + "\n")
         refused = sum(row[3] != "0" for row in rows)
