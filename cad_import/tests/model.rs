@@ -97,9 +97,9 @@ fn joint_placement_axis_kind_and_friction() {
     assert!((turn.axis.into_inner() - Vector3::x()).norm() < TOL);
     assert!(turn.x_parent_joint.translation.norm() < TOL);
     assert_eq!(turn.dynamics, lagrange::JointDynamics::default());
-    // Only the massless base is worth a warning.
+    // The massless base is worth a warning, the axis "0 0 2" a note.
     let kinds: Vec<_> = robot.report.warnings.iter().map(|w| w.kind).collect();
-    assert_eq!(kinds, [lagrange_cad::WarningKind::NoInertial]);
+    assert_eq!(kinds, [lagrange_cad::WarningKind::NoInertial, lagrange_cad::WarningKind::AxisNormalised]);
 }
 
 #[test]
