@@ -5,11 +5,9 @@
 
 use std::path::Path;
 
-use lagrange_rapier::compare::{ConvergenceRow, Run, Trajectory, Validation};
+use lagrange_rapier::compare::{ConvergenceRow, Run, Trajectory, Validation, step_label};
 use plotters::coord::Shift;
 use plotters::prelude::*;
-
-use crate::compare_rapier::step;
 
 /// Why the plot could not be drawn.
 #[derive(Debug, thiserror::Error)]
@@ -48,10 +46,16 @@ pub fn draw(validation: &Validation, path: &Path) -> Result<(), PlotError> {
         difference_panel(&areas[1], run, &fail)?;
         energy_panel(&areas[2], run, &fail)?;
     }
-    let motion = vec![Series {
-        name: "rapier, one substep".into(),
-        points: validation.in_motion.iter().map(|c| (c.dt, c.max_rel_error)).collect(),
-    }];
+    let motion = vec![
+        Series {
+            name: "rapier, one substep".into(),
+            points: validation.in_motion.iter().map(|c| (c.dt, c.max_rel_error)).collect(),
+        },
+        Series {
+            name: "tolerance".into(),
+            points: validation.in_motion.iter().map(|c| (c.dt, c.tolerance)).collect(),
+        },
+    ];
     let title = "accelerations in motion: |qdd_rapier − qdd_ours|∞ / max(1, |qdd_ours|∞) against the step";
     log_log(&areas[panels - 1], title, "step [s]", &motion, &fail)?;
     root.present().map_err(|e| fail(&e))
@@ -89,7 +93,7 @@ fn difference_panel(area: &Area, run: &Run, fail: Fail) -> Result<(), PlotError>
                 .collect(),
         })
         .collect();
-    let title = format!("{}: rapier − reference at dt = {} s, one substep [rad or m]", run.name, step(rapier.dt));
+    let title = format!("{}: rapier − reference at dt = {} s, one substep [rad or m]", run.name, step_label(rapier.dt));
     linear(area, &title, &series, fail)
 }
 
@@ -107,7 +111,7 @@ fn energy_panel(area: &Area, run: &Run, fail: Fail) -> Result<(), PlotError> {
         balance("rapier, 4 substeps", &c.rapier_default),
         balance("reference (Dormand–Prince)", &c.reference),
     ];
-    let title = format!("{}: energy balance E(t) − E(0) − W(t) [J] at dt = {} s", run.name, step(c.rapier.dt));
+    let title = format!("{}: energy balance E(t) − E(0) − W(t) [J] at dt = {} s", run.name, step_label(c.rapier.dt));
     linear(area, &title, &series, fail)
 }
 

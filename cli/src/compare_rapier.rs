@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use lagrange_rapier::compare::{
-    AT_REST_DT, CompareError, MIN_CONVERGENCE_ORDER, QDD_AT_REST_TOLERANCE, REFERENCE, Run, Validation,
-    ValidationOptions, validate,
+    AT_REST_DT, CompareError, IN_MOTION_SPEED, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, QDD_AT_REST_TOLERANCE,
+    QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation, ValidationOptions, step_label,
+    validate,
 };
 use nalgebra::DVector;
 
@@ -139,12 +140,6 @@ fn progress_bar(steps: u64) -> ProgressBar {
     bar
 }
 
-/// A step [s] as `1/N` when it is one, else as a number.
-pub(crate) fn step(dt: f64) -> String {
-    let inverse = 1.0 / dt;
-    if (inverse - inverse.round()).abs() < 1e-6 * inverse { format!("1/{:.0}", inverse) } else { format!("{dt:.3e}") }
-}
-
 fn vector(v: &[f64]) -> String {
     let items: Vec<String> = v.iter().map(|x| format!("{x:.4}")).collect();
     format!("[{}]", items.join(", "))
@@ -160,17 +155,28 @@ fn table(v: &Validation, options: &ValidationOptions, name: &str) -> String {
     );
     let _ = writeln!(out, "(friction, DC motors and joint stops left out on both sides)\n");
     let ok = |pass: bool| if pass { "ok" } else { "FAILS" };
-    let at_rest_ok = v.qdd_max_rel_error_at_rest <= QDD_AT_REST_TOLERANCE;
     let _ = writeln!(
         out,
         "q̈ at rest, dt = {AT_REST_DT:e} s, {} states: max |q̈_rapier − q̈_ours|∞ / max(1, |q̈_ours|∞) = {:.2e}  (≤ {QDD_AT_REST_TOLERANCE:e}: {})",
         v.at_rest.states,
         v.qdd_max_rel_error_at_rest,
-        ok(at_rest_ok)
+        ok(v.at_rest.passed)
     );
-    let _ = writeln!(out, "q̈ in motion (random states, |q̇| ≤ 1 rad/s or m/s): the semi-implicit terms scale with dt");
+    let _ = writeln!(
+        out,
+        "q̈ in motion, {} random states (|q̇| ≤ {IN_MOTION_SPEED} rad/s or m/s), the same measure; rapier's semi-implicit velocity terms \
+         differ by O(dt): within {QDD_IN_MOTION_PER_SECOND} × dt + {QDD_IN_MOTION_FLOOR:e} (f32 floor)",
+        v.in_motion.first().map_or(0, |c| c.states)
+    );
     for check in &v.in_motion {
-        let _ = writeln!(out, "  dt {:>8} s   max rel. error {:.2e}", format!("{:e}", check.dt), check.max_rel_error);
+        let _ = writeln!(
+            out,
+            "  dt {:>8} s   max rel. error {:.2e}  (≤ {:.2e}: {})",
+            format!("{:e}", check.dt),
+            check.max_rel_error,
+            check.tolerance,
+            ok(check.passed)
+        );
     }
     for run in &v.runs {
         run_table(&mut out, run, options);
@@ -183,14 +189,20 @@ fn table(v: &Validation, options: &ValidationOptions, name: &str) -> String {
         }
     }
     let order_ok = v.convergence_order >= MIN_CONVERGENCE_ORDER;
-    let _ = writeln!(
-        out,
-        "\nconvergence order {:.3} (≥ {MIN_CONVERGENCE_ORDER}: {}); trajectory error at dt = {} s: {:.2e} rad or m",
-        v.convergence_order,
-        ok(order_ok),
-        step(options.smallest_dt),
-        v.trajectory_max_error
-    );
+    let _ = writeln!(out, "\nconvergence order {:.3} (≥ {MIN_CONVERGENCE_ORDER}: {})", v.convergence_order, ok(order_ok));
+    for run in v.runs.iter().filter(|r| r.convergence.moved) {
+        let t = &run.trajectory;
+        let _ = writeln!(
+            out,
+            "trajectory error under {} at dt = {} s: rapier {:.2e}, our euler {:.2e} rad or m, ratio {:.2} (≤ {MAX_TRAJECTORY_ERROR_RATIO}: {})",
+            run.name,
+            step_label(t.dt),
+            t.rapier_error,
+            t.euler_error,
+            t.ratio,
+            ok(t.passed)
+        );
+    }
     if !v.runs.iter().any(|r| r.convergence.moved) {
         let _ = writeln!(
             out,
@@ -228,7 +240,7 @@ fn run_table(out: &mut String, run: &Run, options: &ValidationOptions) {
         let _ = writeln!(
             out,
             "  {:>8}  {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e}  | {:>10.3e} {:>10.3e} {:>10.3e} {:>10.3e}",
-            step(r.dt),
+            step_label(r.dt),
             r.rapier_error,
             r.rapier_default_error,
             r.euler_error,
@@ -274,7 +286,6 @@ mod tests {
         assert_eq!(parse_seconds("1/7680"), Ok(1.0 / 7680.0));
         assert!(parse_seconds("0").is_err());
         assert!(parse_seconds("1/x").is_err());
-        assert_eq!(step(1.0 / 240.0), "1/240");
     }
 
     #[test]

@@ -1,5 +1,6 @@
-//! `lagrange compare-rapier` as a user runs it: JSON with the agreed fields, the table,
-//! the PNG, the exit status by the fixed tolerances, clear errors. Short studies
+//! `lagrange compare-rapier` as a user runs it: JSON with the agreed fields (the
+//! in-motion and trajectory checks among them), the table, the PNG, the exit status by
+//! the fixed tolerances, clear errors. Short studies
 //! (`--duration 0.25 --dt 1/960`) keep the debug run quick.
 
 mod common;
@@ -31,7 +32,31 @@ fn json_has_the_agreed_fields_and_the_puma_agrees() {
     let runs = v["runs"].as_array().unwrap();
     assert_eq!(runs.iter().map(|r| r["name"].as_str().unwrap()).collect::<Vec<_>>(), ["gravity", "torques"]);
     assert_eq!(runs[0]["convergence"]["rows"].as_array().unwrap().len(), 6);
-    assert_eq!(v["in_motion"].as_array().unwrap().len(), 4);
+    // q̈ in motion and the trajectory error are judged, and `passed` depends on them.
+    let in_motion = v["in_motion"].as_array().unwrap();
+    assert_eq!(in_motion.len(), 4);
+    let tolerances = &v["tolerances"];
+    let (per_second, floor) =
+        (tolerances["qdd_in_motion_per_second"].as_f64().unwrap(), tolerances["qdd_in_motion_floor"].as_f64().unwrap());
+    for check in in_motion {
+        let (dt, error, tolerance) =
+            (check["dt"].as_f64().unwrap(), check["max_rel_error"].as_f64().unwrap(), check["tolerance"].as_f64().unwrap());
+        assert!((tolerance - (per_second * dt + floor)).abs() < 1e-15, "{check}");
+        assert_eq!(check["passed"], Value::Bool(error <= tolerance), "{check}");
+    }
+    let ratio = v["trajectory_error_ratio"].as_f64().unwrap();
+    let max_ratio = tolerances["max_trajectory_error_ratio"].as_f64().unwrap();
+    assert!(ratio > 0.0 && ratio <= max_ratio, "{ratio}");
+    for run in runs {
+        let t = &run["trajectory"];
+        let expected = t["rapier_error"].as_f64().unwrap() / t["euler_error"].as_f64().unwrap();
+        assert!((t["ratio"].as_f64().unwrap() - expected).abs() < 1e-12, "{t}");
+    }
+    let all = v["at_rest"]["passed"] == Value::Bool(true)
+        && v["qdd_in_motion_passed"] == Value::Bool(true)
+        && order >= tolerances["min_convergence_order"].as_f64().unwrap()
+        && runs.iter().all(|r| r["trajectory"]["passed"] == Value::Bool(true));
+    assert_eq!(v["passed"], Value::Bool(all));
 }
 
 #[test]
@@ -43,8 +68,10 @@ fn the_table_and_the_plot() {
     for expected in [
         "q̈ at rest, dt = 1e-4 s",
         "q̈ in motion",
+        "1e-5 s   max rel. error",
         "Trajectories over 0.25 s under gravity",
         "order",
+        "trajectory error under gravity at dt = 1/960 s",
         "agreement within tolerance",
     ] {
         assert!(table.contains(expected), "{expected} missing from\n{table}");

@@ -50,4 +50,13 @@ pub enum RapierError {
         /// \[s\] simulated time.
         time: f64,
     },
+    /// A body's inertia about its centre of mass is not finite (huge values overflow)
+    /// or has no principal axes.
+    #[error("robot `{robot}`: the inertia of body `{body}` about its centre of mass is not finite")]
+    Inertia {
+        /// The model's name.
+        robot: String,
+        /// The body's link name.
+        body: String,
+    },
 }

@@ -4,8 +4,10 @@
 //! ([`RapierRobot`]), and the comparisons that hold Lagrange's dynamics against it
 //! ([`compare`]): accelerations at rest and in motion, trajectories under gravity and
 //! under torques, a convergence study over the step and each simulator's energy drift,
-//! judged by fixed tolerances ([`compare::QDD_AT_REST_TOLERANCE`],
-//! [`compare::MIN_CONVERGENCE_ORDER`]). `lagrange compare-rapier MODEL` runs it all.
+//! judged by fixed tolerances ([`compare::Tolerances::FIXED`]: q̈ at rest, q̈ in motion
+//! within a bound proportional to the step, the convergence order, and the trajectory
+//! error at the smallest step against our own semi-implicit Euler's), so that the
+//! velocity-dependent terms are judged too. `lagrange compare-rapier MODEL` runs it all.
 //!
 //! ```
 //! use lagrange_rapier::{RapierOptions, RapierRobot};

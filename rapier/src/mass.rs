@@ -35,11 +35,16 @@ pub struct InertiaFloor {
 /// Mass and moments are passed as the model has them, zero included: rapier treats a
 /// zero mass (and an all-zero tensor) as contributing nothing, exactly as the recursive
 /// algorithms do. Negative moments (a defective tensor) are kept too, so that both
-/// sides integrate the same equations.
-pub(crate) fn mass_properties(body: usize, inertia: &SpatialInertia) -> (MassProperties, Option<InertiaFloor>) {
+/// sides integrate the same equations. `None` when the tensor about the centre of mass
+/// is not finite (huge imported values overflow) or has no eigen-decomposition.
+pub(crate) fn mass_properties(body: usize, inertia: &SpatialInertia) -> Option<(MassProperties, Option<InertiaFloor>)> {
     let i_c = inertia.inertia_com();
     let symmetric = (i_c + i_c.transpose()) * 0.5;
-    let eigen = SymmetricEigen::new(symmetric);
+    if !(symmetric.iter().all(|x| x.is_finite()) && inertia.mass.is_finite()) {
+        return None;
+    }
+    // Bounded: nalgebra's `SymmetricEigen::new` iterates until it converges.
+    let eigen = SymmetricEigen::try_new(symmetric, f64::EPSILON, EIGEN_ITERATIONS)?;
     let mut axes = eigen.eigenvectors;
     if axes.determinant() < 0.0 {
         axes.set_column(2, &-axes.column(2));
@@ -56,8 +61,12 @@ pub(crate) fn mass_properties(body: usize, inertia: &SpatialInertia) -> (MassPro
         convert::to_rotation(&axes),
     );
     let applied = (added != Vector3::zeros()).then_some(InertiaFloor { body, added, axes });
-    (mass_properties, applied)
+    Some((mass_properties, applied))
 }
+
+/// The most Jacobi sweeps the eigen-decomposition of a 3 × 3 tensor may take (a few
+/// dozen suffice).
+const EIGEN_ITERATIONS: usize = 1000;
 
 #[cfg(test)]
 mod tests {
@@ -67,7 +76,7 @@ mod tests {
     fn principal_frame_rebuilds_the_tensor() {
         let i_c = Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.4, 0.03, -0.02, 0.03, 0.5);
         let inertia = SpatialInertia::from_mass_com_inertia(2.5, Vector3::new(0.1, -0.2, 0.3), i_c);
-        let (mp, floor) = mass_properties(1, &inertia);
+        let (mp, floor) = mass_properties(1, &inertia).expect("finite");
         assert!(floor.is_none());
         let rebuilt = mp.reconstruct_inertia_matrix();
         for r in 0..3 {
@@ -86,11 +95,17 @@ mod tests {
             Vector3::zeros(),
             Matrix3::from_diagonal(&Vector3::new(0.0, 0.1, 0.1)),
         );
-        let (_, floor) = mass_properties(2, &rod);
+        let (_, floor) = mass_properties(2, &rod).expect("finite");
         let floor = floor.expect("raised");
         assert_eq!(floor.body, 2);
         assert!((floor.added.sum() - 1e-4).abs() < 1e-12);
         let point = SpatialInertia::from_mass_com_inertia(1.0, Vector3::x(), Matrix3::zeros());
-        assert!(mass_properties(1, &point).1.is_none());
+        assert!(mass_properties(1, &point).expect("finite").1.is_none());
+    }
+
+    #[test]
+    fn an_overflowing_tensor_is_refused_not_a_hang() {
+        let huge = SpatialInertia::from_mass_com_inertia(1e300, Vector3::new(1e200, 0.0, 0.0), Matrix3::identity());
+        assert!(mass_properties(1, &huge).is_none());
     }
 }

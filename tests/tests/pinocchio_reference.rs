@@ -1,7 +1,13 @@
-//! Our dynamics against Pinocchio 4.1.0 (`tests/data/reference/`), at 1e-9 relative
-//! to each quantity's largest entry (at least 1): UR5, a damped double pendulum with
-//! zero-width limits, the Panda (tool frame, fixed joints, prismatic and mimic
-//! fingers) and Baxter (a 19-joint two-armed tree).
+//! Our dynamics against Pinocchio 4.1.0 (`tests/data/reference/`): UR5, a damped
+//! double pendulum with zero-width limits, the Panda (tool frame, fixed joints,
+//! prismatic and mimic fingers) and Baxter (a 19-joint two-armed tree).
+//!
+//! Each quantity (RNEA, mass matrix, bias, gravity, ABA, Coriolis matrix, kinetic and
+//! potential energy, centre of mass, tool position and Jacobian) is compared relative
+//! to its own scale, the largest magnitude of Pinocchio's value in that state
+//! (∞-norm), at 1e-9: no floor, so the double pendulum's small terms are held to the
+//! same relative precision as the Puma's large ones. A quantity Pinocchio gives as
+//! exactly zero (a Coriolis matrix or kinetic energy at q̇ = 0) must be exactly zero.
 
 use std::path::PathBuf;
 
@@ -43,9 +49,10 @@ fn data_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/reference")
 }
 
+/// `got` equals `want` within [`TOL`] × the largest |want| (exactly, when `want` is all zero).
 fn close(what: &str, got: &[f64], want: &[f64]) {
     assert_eq!(got.len(), want.len(), "{what}: length");
-    let scale = want.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
+    let scale = want.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let err = got.iter().zip(want).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
     assert!(err <= TOL * scale, "{what}: error {err:.3e} > {TOL:e} × {scale:.3e}\n got  {got:?}\n want {want:?}");
 }

@@ -10,6 +10,9 @@ use lagrange::simulate::{Integrator, SimState, Simulator};
 use nalgebra::DVector;
 use serde_json::Value;
 
+/// [rad or rad/s] the largest difference from the Toolbox's fall that passes.
+const FALL_TOLERANCE: f64 = 1e-8;
+
 fn reference() -> Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/reference/rtb_puma560.json");
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
@@ -53,9 +56,8 @@ fn puma560_fall_from_qz_matches_the_robotics_toolbox() {
         assert!(e <= previous_energy + 1e-9, "t = {t}: energy rose");
         previous_energy = e;
     }
-    // Both integrations carry tolerances of 1e-10 over 10 s of a damped fall (measured:
-    // 3e-10); 1e-8 leaves room for the two error controllers, not for a modelling error.
-    assert!(worst < 1e-8, "largest difference {worst:e} rad or rad/s");
+    eprintln!("largest difference from the Toolbox over the 10 s fall: {worst:.2e} rad or rad/s");
+    assert!(worst < FALL_TOLERANCE, "largest difference {worst:e} rad or rad/s");
     // The arm ends hanging, joint 2 near −1.6 rad as in the chapter's figure.
     assert!((state.q[1] + 1.598).abs() < 1e-2);
 }

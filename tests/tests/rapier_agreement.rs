@@ -1,8 +1,8 @@
 //! Every built-in robot, the bundled UR5 and the importable CAD sample URDFs agree with
-//! their rapier3d multibody twin within the fixed tolerances (q̈ at rest within 1e-3
-//! relative, trajectories converging at order ≥ 0.8), on a short study that keeps the
-//! debug run quick; the full 1 s study from 1/240 s to 1/7680 s is
-//! `rapier_validation.rs` (release builds only).
+//! their rapier3d multibody twin within every fixed tolerance (`Tolerances::FIXED`: q̈
+//! at rest and in motion, the convergence order, the trajectory error at the smallest
+//! step), on a short study that keeps the debug run quick; the full 1 s study from
+//! 1/240 s to 1/7680 s is `rapier_validation.rs` (release builds).
 
 mod rapier_models;
 
@@ -20,12 +20,24 @@ fn every_model_agrees_with_rapier_on_a_short_study() {
         options.smallest_dt = 1.0 / 960.0;
         options.levels = 3;
         let v = validate(&case.model, &options, &mut |_, _| {}).unwrap_or_else(|e| panic!("{}: {e}", case.name));
+        let motion: Vec<String> = v.in_motion.iter().map(|c| format!("{:.1e}", c.max_rel_error)).collect();
         eprintln!(
-            "{:<60} q̈ at rest {:.1e}, order {:.3}, error at 1/960 s {:.1e}",
-            case.name, v.qdd_max_rel_error_at_rest, v.convergence_order, v.trajectory_max_error
+            "{:<60} q̈ at rest {:.1e}, in motion {}, order {:.3}, error at 1/960 s {:.1e} ({:.2} × our euler's)",
+            case.name,
+            v.qdd_max_rel_error_at_rest,
+            motion.join(" / "),
+            v.convergence_order,
+            v.trajectory_max_error,
+            v.trajectory_error_ratio
         );
         assert!(v.qdd_max_rel_error_at_rest <= QDD_AT_REST_TOLERANCE, "{}: {:?}", case.name, v.at_rest);
+        for check in &v.in_motion {
+            assert!(check.passed, "{}: in motion {check:?}", case.name);
+        }
         assert!(v.convergence_order >= MIN_CONVERGENCE_ORDER, "{}: order {}", case.name, v.convergence_order);
+        for run in &v.runs {
+            assert!(!run.convergence.moved || run.trajectory.passed, "{}: {:?}", case.name, run.trajectory);
+        }
         assert!(v.passed, "{}", case.name);
         // The torque run moves every robot, so the order is never left undefined.
         assert!(v.runs.iter().any(|r| r.name == "torques" && r.convergence.moved), "{}", case.name);

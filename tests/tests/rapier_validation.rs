@@ -1,38 +1,78 @@
 //! The full validation against rapier3d (1 s trajectories from the default pose under
 //! gravity and under unit-acceleration torques, steps 1/240 s to 1/7680 s, q̈ at rest
-//! at dt = 1e-4 s): every built-in robot, the bundled UR5 and the importable CAD sample
-//! URDFs pass the fixed tolerances. It takes seconds in a release build and minutes in
-//! a debug one, so it runs with `cargo test --release` only (ignored otherwise); the
-//! debug run has the short study of `rapier_agreement.rs`.
+//! at dt = 1e-4 s and in motion at dt = 1e-2 … 1e-5 s): every built-in robot, the
+//! bundled UR5 and the importable CAD sample URDFs pass every fixed tolerance, and the
+//! figures table the README quotes is printed.
+//!
+//! The study takes seconds in a release build and many minutes in a debug one, so a
+//! debug build says loudly that it skipped it and passes; CI runs
+//! `cargo test --release -p lagrange_tests --test rapier_validation -- --nocapture`.
+//! The debug suite has the short study of `rapier_agreement.rs`.
 
 mod rapier_models;
 
-use lagrange_rapier::compare::validate;
+use std::time::Instant;
+
+use lagrange_rapier::compare::{Validation, step_label, validate};
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "the full study runs in release builds: cargo test --release")]
 fn every_model_passes_the_full_validation() {
+    if cfg!(debug_assertions) {
+        eprintln!(
+            "\n*** SKIPPED: the full rapier validation runs in release builds only (minutes in debug).\n\
+             *** Run: cargo test --release -p lagrange_tests --test rapier_validation -- --nocapture\n"
+        );
+        return;
+    }
+    let start = Instant::now();
     let mut failures = Vec::new();
-    eprintln!(
-        "{:<62} {:>9} {:>7} {:>10} {:>10} {:>10}",
-        "model", "q̈ rest", "order", "error [1]", "drift [J]", "euler [J]"
-    );
+    let mut rows = Vec::new();
     for case in rapier_models::cases() {
         let v = validate(&case.model, &case.options(), &mut |_, _| {}).unwrap_or_else(|e| panic!("{}: {e}", case.name));
-        let gravity = &v.runs[0].convergence;
-        let finest = gravity.rows.last().expect("rows");
-        eprintln!(
-            "{:<62} {:>9.1e} {:>7.3} {:>10.2e} {:>10.2e} {:>10.2e}",
-            case.name,
-            v.qdd_max_rel_error_at_rest,
-            v.convergence_order,
-            v.trajectory_max_error,
-            finest.rapier_energy_drift,
-            finest.euler_energy_drift
-        );
         if !v.passed {
-            failures.push(case.name);
+            failures.push(format!("{}: {}", case.name, serde_json::to_string(&verdicts(&v)).unwrap_or_default()));
         }
+        rows.push(row(&case.name, &v));
     }
-    assert!(failures.is_empty(), "not within tolerance: {failures:?}");
+    let smallest = rows.first().map_or(String::new(), |(_, dt)| dt.clone());
+    println!("\nFull study: q̈ in motion max rel. error at dt = 1e-2, 1e-3, 1e-4, 1e-5 s; order and the error at {smallest} s");
+    println!("the worse of the gravity and torque runs; ratio = rapier's error / our euler's at {smallest} s (worst run);");
+    println!("energy drifts of the gravity run at {smallest} s.\n");
+    println!(
+        "| model | q̈ at rest | q̈ in motion 1e-2 / 1e-3 / 1e-4 / 1e-5 | order | error at {smallest} s [rad or m] | ratio to our euler | rapier drift [J] | our euler drift [J] |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for (line, _) in &rows {
+        println!("{line}");
+    }
+    println!("\n{} models in {:.1} s", rows.len(), start.elapsed().as_secs_f64());
+    assert!(failures.is_empty(), "not within tolerance:\n{}", failures.join("\n"));
+}
+
+/// One markdown row of the figures table, and the smallest step's label.
+fn row(name: &str, v: &Validation) -> (String, String) {
+    let gravity = &v.runs[0].convergence;
+    let finest = gravity.rows.last().expect("rows");
+    let motion: Vec<String> = v.in_motion.iter().map(|c| format!("{:.1e}", c.max_rel_error)).collect();
+    let line = format!(
+        "| {name} | {:.1e} | {} | {:.3} | {:.1e} | {:.2} | {:.1e} | {:.1e} |",
+        v.qdd_max_rel_error_at_rest,
+        motion.join(" / "),
+        v.convergence_order,
+        v.trajectory_max_error,
+        v.trajectory_error_ratio,
+        finest.rapier_energy_drift,
+        finest.euler_energy_drift
+    );
+    (line, step_label(finest.dt))
+}
+
+/// Which checks failed, for the failure message.
+fn verdicts(v: &Validation) -> serde_json::Value {
+    serde_json::json!({
+        "at_rest": v.at_rest.passed,
+        "in_motion": v.in_motion.iter().map(|c| (c.dt, c.max_rel_error, c.tolerance)).collect::<Vec<_>>(),
+        "order": v.convergence_order,
+        "trajectories": v.runs.iter().map(|r| (r.name, r.trajectory.ratio, r.trajectory.passed)).collect::<Vec<_>>(),
+    })
 }

@@ -7,11 +7,10 @@
 //! matrix carries `dt` times the derivative of the gyroscopic and Coriolis forces, so
 //! the difference shrinks with the step.
 
-use lagrange::{Data, Model, aba};
 use nalgebra::DVector;
 use serde::Serialize;
 
-use super::CompareError;
+use super::{CompareError, Dynamics, QDD_AT_REST_TOLERANCE, qdd_in_motion_tolerance};
 use crate::{RapierOptions, RapierRobot};
 
 /// The relative difference used throughout: `|q̈_rapier − q̈_ours|∞ / max(1, |q̈_ours|∞)`.
@@ -28,6 +27,11 @@ pub struct AccelerationCheck {
     pub states: usize,
     /// The largest [`relative_error`] over them.
     pub max_rel_error: f64,
+    /// The largest `max_rel_error` that passes at this step ([`QDD_AT_REST_TOLERANCE`]
+    /// at rest, [`qdd_in_motion_tolerance`] in motion).
+    pub tolerance: f64,
+    /// Whether `max_rel_error` is within `tolerance` (a NaN is not).
+    pub passed: bool,
     /// [rad or m] the pose where it occurred.
     pub worst_q: Vec<f64>,
     /// [rad/s or m/s] the velocity there.
@@ -37,41 +41,45 @@ pub struct AccelerationCheck {
 }
 
 /// q̈ at rest at every pose of `poses` under each torque vector of `torques`
-/// [N m or N], rapier stepping `dt` \[s\].
+/// [N m or N], rapier's twin of `dynamics.model()` stepping `dt` \[s\]; judged by
+/// [`QDD_AT_REST_TOLERANCE`].
 pub fn qdd_at_rest(
-    model: &Model,
+    dynamics: &mut dyn Dynamics,
     poses: &[DVector<f64>],
     torques: &[DVector<f64>],
     dt: f64,
 ) -> Result<AccelerationCheck, CompareError> {
-    let rest = DVector::zeros(model.nv());
+    let rest = DVector::zeros(dynamics.model().nv());
     let states: Vec<_> = poses.iter().map(|q| (q.clone(), rest.clone())).collect();
-    check(model, &states, torques, dt)
+    check(dynamics, &states, torques, dt, QDD_AT_REST_TOLERANCE)
 }
 
-/// q̈ in motion at every state of `states` (zero torque) for each step of `dts` \[s\].
+/// q̈ in motion at every state of `states` (zero torque) for each step of `dts` \[s\];
+/// judged by [`qdd_in_motion_tolerance`] of each step.
 pub fn qdd_in_motion(
-    model: &Model,
+    dynamics: &mut dyn Dynamics,
     states: &[(DVector<f64>, DVector<f64>)],
     dts: &[f64],
 ) -> Result<Vec<AccelerationCheck>, CompareError> {
-    let zero = [DVector::zeros(model.nv())];
-    dts.iter().map(|&dt| check(model, states, &zero, dt)).collect()
+    let zero = [DVector::zeros(dynamics.model().nv())];
+    dts.iter().map(|&dt| check(dynamics, states, &zero, dt, qdd_in_motion_tolerance(dt))).collect()
 }
 
 fn check(
-    model: &Model,
+    dynamics: &mut dyn Dynamics,
     states: &[(DVector<f64>, DVector<f64>)],
     torques: &[DVector<f64>],
     dt: f64,
+    tolerance: f64,
 ) -> Result<AccelerationCheck, CompareError> {
-    let n = model.nv();
-    let mut robot = RapierRobot::new(model, RapierOptions::single_substep(dt))?;
-    let mut data = Data::new(model);
+    let n = dynamics.model().nv();
+    let mut robot = RapierRobot::new(dynamics.model(), RapierOptions::single_substep(dt))?;
     let mut result = AccelerationCheck {
         dt,
         states: 0,
         max_rel_error: 0.0,
+        tolerance,
+        passed: false,
         worst_q: vec![0.0; n],
         worst_qd: vec![0.0; n],
         worst_tau: vec![0.0; n],
@@ -83,7 +91,7 @@ fn check(
                     return Err(CompareError::Size { what, got: v.len(), expected: n });
                 }
             }
-            let ours = aba(model, &mut data, q, qd, tau).clone();
+            let ours = dynamics.acceleration(q, qd, tau);
             robot.set_state(q, qd)?;
             robot.set_torques(tau)?;
             robot.step()?;
@@ -98,5 +106,6 @@ fn check(
             }
         }
     }
+    result.passed = result.max_rel_error <= tolerance;
     Ok(result)
 }

@@ -8,12 +8,11 @@
 //! Euler substeps of dt/4 each, so about four times more accurate, until `f32`
 //! round-off accumulated over many tiny substeps takes over; reported, not judged).
 
-use lagrange::Model;
 use lagrange::simulate::Integrator;
 use serde::Serialize;
 
-use super::CompareError;
-use super::trajectory::{Engine, Scenario, Trajectory, simulate};
+use super::trajectory::{Engine, Trajectory, simulate};
+use super::{CompareError, Dynamics, Scenario};
 use crate::RAPIER_DEFAULT_SUBSTEPS;
 
 /// The reference: Dormand–Prince 5(4) at these tolerances, sampled at the smallest step.
@@ -74,11 +73,11 @@ pub struct Convergence {
 const LEAST_MOTION: f64 = 1e-9;
 
 /// Runs `scenario` at each step of `dts` \[s\] (largest first; each a multiple of the
-/// last, the smallest) on rapier (one substep, then its default substeps), Lagrange's
-/// semi-implicit Euler and RK4, and once with [`REFERENCE`]. `progress` is called after
-/// every step of every run.
+/// last, the smallest) on rapier's twin of `dynamics.model()` (one substep, then its
+/// default substeps), on `dynamics` with semi-implicit Euler and RK4, and once with
+/// [`REFERENCE`]. `progress` is called after every step of every run.
 pub fn study(
-    model: &Model,
+    dynamics: &mut dyn Dynamics,
     scenario: &Scenario,
     dts: &[f64],
     progress: &mut dyn FnMut(),
@@ -87,15 +86,15 @@ pub fn study(
         return Err(CompareError::Levels { levels: dts.len() });
     }
     let smallest = dts.iter().copied().fold(f64::INFINITY, f64::min);
-    let reference = simulate(model, Engine::Lagrange(REFERENCE), scenario, smallest, progress)?;
+    let reference = simulate(dynamics, Engine::Lagrange(REFERENCE), scenario, smallest, progress)?;
     let mut rows = Vec::with_capacity(dts.len());
     let mut rapier = Trajectory::default();
     let mut rapier_default = Trajectory::default();
     for &dt in dts {
-        let run = simulate(model, Engine::Rapier { substeps: 1 }, scenario, dt, progress)?;
-        let default = simulate(model, Engine::Rapier { substeps: RAPIER_DEFAULT_SUBSTEPS }, scenario, dt, progress)?;
-        let euler = simulate(model, Engine::Lagrange(Integrator::SemiImplicitEuler), scenario, dt, progress)?;
-        let rk4 = simulate(model, Engine::Lagrange(Integrator::Rk4), scenario, dt, progress)?;
+        let run = simulate(dynamics, Engine::Rapier { substeps: 1 }, scenario, dt, progress)?;
+        let default = simulate(dynamics, Engine::Rapier { substeps: RAPIER_DEFAULT_SUBSTEPS }, scenario, dt, progress)?;
+        let euler = simulate(dynamics, Engine::Lagrange(Integrator::SemiImplicitEuler), scenario, dt, progress)?;
+        let rk4 = simulate(dynamics, Engine::Lagrange(Integrator::Rk4), scenario, dt, progress)?;
         rows.push(ConvergenceRow {
             dt,
             rapier_error: run.max_error(&reference),

@@ -1,5 +1,6 @@
 //! Seeded random poses and states: within the joint limits where the model declares
-//! them, otherwise ±π rad for rotation and ±0.5 m for translation.
+//! them (a finite, non-empty range), otherwise ±π rad for rotation and ±0.5 m for
+//! translation.
 
 use lagrange::Model;
 use nalgebra::DVector;
@@ -17,7 +18,9 @@ pub fn random_poses(model: &Model, count: usize, seed: u64) -> Vec<DVector<f64>>
 
 /// `count` random states: poses as [`random_poses`] and velocities uniform in
 /// ±`speed` [rad/s or m/s].
+/// A `speed` that is not a positive finite number gives velocities of zero.
 pub fn random_states(model: &Model, count: usize, speed: f64, seed: u64) -> Vec<(DVector<f64>, DVector<f64>)> {
+    let speed = if speed.is_finite() && speed > 0.0 { speed } else { 0.0 };
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..count)
         .map(|_| {
@@ -32,7 +35,8 @@ fn pose(model: &Model, rng: &mut ChaCha8Rng) -> DVector<f64> {
     DVector::from_iterator(
         model.nv(),
         model.joints().iter().map(|j| match j.limits {
-            Some(l) if l.lower < l.upper && l.lower.is_finite() && l.upper.is_finite() => {
+            // A width that overflows (limits near ±f64::MAX) would make the range panic.
+            Some(l) if l.lower < l.upper && (l.upper - l.lower).is_finite() => {
                 rng.random_range(l.lower..=l.upper)
             }
             _ if j.kind.is_rotational() => rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI),

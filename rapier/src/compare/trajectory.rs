@@ -1,11 +1,11 @@
 //! One run of either simulator under constant joint torques, sampled at every step.
 
-use lagrange::simulate::{Command, Integrator, SimState, Simulator};
+use lagrange::simulate::Integrator;
 use lagrange::{Data, Model, kinetic_energy, potential_energy};
 use nalgebra::DVector;
 use serde::Serialize;
 
-use super::CompareError;
+use super::{CompareError, Dynamics, RunRequest, Scenario};
 use crate::{RapierOptions, RapierRobot};
 
 /// Which simulator runs.
@@ -16,7 +16,7 @@ pub enum Engine {
         /// Substeps per step (rapier's default is 4).
         substeps: usize,
     },
-    /// Lagrange's [`Simulator`] with this integrator.
+    /// Lagrange's simulator with this integrator (through [`Dynamics::run`]).
     Lagrange(Integrator),
 }
 
@@ -28,19 +28,6 @@ impl Engine {
             Engine::Lagrange(integrator) => integrator.name(),
         }
     }
-}
-
-/// Where a run starts and what drives it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Scenario {
-    /// [rad or m] initial positions.
-    pub q0: DVector<f64>,
-    /// [rad/s or m/s] initial velocities.
-    pub qd0: DVector<f64>,
-    /// [N m or N] constant joint torques (gravity acts as well).
-    pub tau: DVector<f64>,
-    /// \[s\] simulated time.
-    pub duration: f64,
 }
 
 /// A sampled run: the initial state, then the state after every step.
@@ -82,16 +69,17 @@ impl Trajectory {
     }
 }
 
-/// Runs `scenario` on `model` with `engine` at the step `dt` \[s\], calling `progress`
-/// after every step.
+/// Runs `scenario` with `engine` at the step `dt` \[s\]: rapier's twin of
+/// `dynamics.model()`, or `dynamics` itself with a Lagrange integrator. `progress` is
+/// called after every step.
 pub fn simulate(
-    model: &Model,
+    dynamics: &mut dyn Dynamics,
     engine: Engine,
     scenario: &Scenario,
     dt: f64,
     progress: &mut dyn FnMut(),
 ) -> Result<Trajectory, CompareError> {
-    let n = model.nv();
+    let n = dynamics.model().nv();
     for (what, v) in [("q0", &scenario.q0), ("qd0", &scenario.qd0), ("tau", &scenario.tau)] {
         if v.len() != n {
             return Err(CompareError::Size { what, got: v.len(), expected: n });
@@ -107,76 +95,56 @@ pub fn simulate(
         return Err(CompareError::StepTooLong { dt, duration: scenario.duration });
     }
     let steps = (scenario.duration / dt).round() as usize;
-    let mut recorder = Recorder::new(model, dt, steps);
+    let mut trajectory = Trajectory {
+        dt,
+        time: Vec::with_capacity(steps + 1),
+        q: Vec::with_capacity(steps + 1),
+        qd: Vec::with_capacity(steps + 1),
+        energy: Vec::new(),
+        work: Vec::new(),
+    };
+    let mut sample = |q: &DVector<f64>, qd: &DVector<f64>| {
+        trajectory.time.push(trajectory.q.len() as f64 * dt);
+        trajectory.q.push(q.iter().copied().collect());
+        trajectory.qd.push(qd.iter().copied().collect());
+    };
+    sample(&scenario.q0, &scenario.qd0);
     match engine {
         Engine::Rapier { substeps } => {
-            let mut robot = RapierRobot::new(model, RapierOptions { dt, substeps })?;
+            let mut robot = RapierRobot::new(dynamics.model(), RapierOptions { dt, substeps })?;
             robot.set_state(&scenario.q0, &scenario.qd0)?;
             robot.set_torques(&scenario.tau)?;
-            recorder.record(0.0, &robot.q(), &robot.qd(), &scenario.tau);
-            for k in 1..=steps {
+            for _ in 0..steps {
                 robot.step()?;
-                recorder.record(k as f64 * dt, &robot.q(), &robot.qd(), &scenario.tau);
+                sample(&robot.q(), &robot.qd());
                 progress();
             }
         }
         Engine::Lagrange(integrator) => {
-            let mut sim = Simulator::new(model.clone(), integrator, dt)?.without_source_friction();
-            let commands: Vec<Command> = scenario.tau.iter().map(|&t| Command::Torque(t)).collect();
-            sim.set_commands(&commands)?;
-            let mut state = SimState::at_rest(scenario.q0.clone());
-            state.qd.copy_from(&scenario.qd0);
-            recorder.record(0.0, &state.q, &state.qd, &scenario.tau);
-            for k in 1..=steps {
-                sim.step(&mut state)?;
-                recorder.record(k as f64 * dt, &state.q, &state.qd, &scenario.tau);
+            let mut sample_and_tick = |q: &DVector<f64>, qd: &DVector<f64>| {
+                sample(q, qd);
                 progress();
-            }
+            };
+            dynamics.run(&RunRequest { integrator, scenario, dt, steps }, &mut sample_and_tick)?;
         }
     }
-    Ok(recorder.trajectory)
+    energy_balance(dynamics.model(), &mut trajectory, &scenario.tau);
+    Ok(trajectory)
 }
 
-/// Samples a run and integrates the torques' work.
-struct Recorder<'a> {
-    model: &'a Model,
-    data: Data,
-    trajectory: Trajectory,
-}
-
-impl<'a> Recorder<'a> {
-    fn new(model: &'a Model, dt: f64, steps: usize) -> Self {
-        let capacity = steps + 1;
-        Self {
-            model,
-            data: Data::new(model),
-            trajectory: Trajectory {
-                dt,
-                time: Vec::with_capacity(capacity),
-                q: Vec::with_capacity(capacity),
-                qd: Vec::with_capacity(capacity),
-                energy: Vec::with_capacity(capacity),
-                work: Vec::with_capacity(capacity),
-            },
+/// Fills `trajectory`'s energies \[J\] (K + P of `model` at each sample) and the work of
+/// the constant torques `tau` since the start, ∫ τ·q̇ dt by the trapezoidal rule.
+fn energy_balance(model: &Model, trajectory: &mut Trajectory, tau: &DVector<f64>) {
+    let mut data = Data::new(model);
+    let power = |qd: &[f64]| -> f64 { tau.iter().zip(qd).map(|(t, v)| t * v).sum() };
+    let mut work = 0.0;
+    for (k, (q, qd)) in trajectory.q.iter().zip(&trajectory.qd).enumerate() {
+        if k > 0 {
+            work += 0.5 * (power(qd) + power(&trajectory.qd[k - 1])) * trajectory.dt;
         }
-    }
-
-    fn record(&mut self, time: f64, q: &DVector<f64>, qd: &DVector<f64>, tau: &DVector<f64>) {
-        let t = &mut self.trajectory;
-        let power = tau.dot(qd);
-        let work = match (t.work.last(), t.qd.last()) {
-            (Some(w), Some(previous)) => {
-                let previous_power: f64 = tau.iter().zip(previous).map(|(a, b)| a * b).sum();
-                w + 0.5 * (power + previous_power) * t.dt
-            }
-            _ => 0.0,
-        };
-        let energy =
-            kinetic_energy(self.model, &mut self.data, q, qd) + potential_energy(self.model, &mut self.data, q);
-        t.time.push(time);
-        t.q.push(q.iter().copied().collect());
-        t.qd.push(qd.iter().copied().collect());
-        t.energy.push(energy);
-        t.work.push(work);
+        let (q, qd) = (DVector::from_column_slice(q), DVector::from_column_slice(qd));
+        let energy = kinetic_energy(model, &mut data, &q, &qd) + potential_energy(model, &mut data, &q);
+        trajectory.energy.push(energy);
+        trajectory.work.push(work);
     }
 }

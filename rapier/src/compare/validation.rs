@@ -10,8 +10,7 @@ use super::acceleration::{AccelerationCheck, qdd_at_rest, qdd_in_motion};
 use super::convergence::{Convergence, study};
 use super::poses::{random_poses, random_states};
 use super::torques::saturated;
-use super::trajectory::Scenario;
-use super::{CompareError, MIN_CONVERGENCE_ORDER, QDD_AT_REST_TOLERANCE, comparison_model, within_tolerances};
+use super::{CompareError, Dynamics, LagrangeDynamics, Scenario, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Tolerances};
 use crate::{InertiaFloor, RapierOptions, RapierRobot};
 
 /// \[s\] rapier's step for the accelerations at rest.
@@ -19,6 +18,9 @@ pub const AT_REST_DT: f64 = 1e-4;
 
 /// \[s\] the steps of the accelerations in motion.
 pub const IN_MOTION_DTS: [f64; 4] = [1e-2, 1e-3, 1e-4, 1e-5];
+
+/// [rad/s or m/s] the largest joint speed of the random states in motion.
+pub const IN_MOTION_SPEED: f64 = 1.0;
 
 /// What to validate and how finely.
 #[derive(Clone, Debug, PartialEq)]
@@ -82,8 +84,46 @@ pub struct Run {
     pub name: &'static str,
     /// [N m or N] the constant joint torques applied (after saturation).
     pub torques: Vec<f64>,
+    /// Rapier's error at the smallest step against our semi-implicit Euler's.
+    pub trajectory: TrajectoryCheck,
     /// The convergence study.
     pub convergence: Convergence,
+}
+
+/// Rapier's trajectory error at the smallest step of a study, judged against
+/// Lagrange's semi-implicit Euler at the same step (the same first-order scheme).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TrajectoryCheck {
+    /// \[s\] the smallest step.
+    pub dt: f64,
+    /// [rad or m] rapier's largest position error (one substep per step).
+    pub rapier_error: f64,
+    /// [rad or m] Lagrange's semi-implicit Euler's.
+    pub euler_error: f64,
+    /// `rapier_error / euler_error`; NaN (`null`) when the run does not move.
+    pub ratio: f64,
+    /// The largest ratio that passes, [`MAX_TRAJECTORY_ERROR_RATIO`].
+    pub tolerance: f64,
+    /// Whether the run moves and the ratio is within the tolerance.
+    pub passed: bool,
+}
+
+impl TrajectoryCheck {
+    /// The check of `convergence`'s smallest step (its last row).
+    pub fn of(convergence: &Convergence) -> Self {
+        let last = convergence.rows.last();
+        let rapier_error = last.map_or(f64::NAN, |r| r.rapier_error);
+        let euler_error = last.map_or(f64::NAN, |r| r.euler_error);
+        let ratio = if convergence.moved { rapier_error / euler_error } else { f64::NAN };
+        Self {
+            dt: last.map_or(f64::NAN, |r| r.dt),
+            rapier_error,
+            euler_error,
+            ratio,
+            tolerance: MAX_TRAJECTORY_ERROR_RATIO,
+            passed: ratio <= MAX_TRAJECTORY_ERROR_RATIO,
+        }
+    }
 }
 
 /// A principal moment raised for rapier, as reported.
@@ -95,15 +135,6 @@ pub struct FloorReport {
     pub added: [f64; 3],
 }
 
-/// The fixed tolerances a validation is judged by.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Tolerances {
-    /// The largest `qdd_max_rel_error_at_rest` that passes.
-    pub qdd_at_rest: f64,
-    /// The smallest `convergence_order` that passes.
-    pub min_convergence_order: f64,
-}
-
 /// Everything one validation measured.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Validation {
@@ -113,12 +144,20 @@ pub struct Validation {
     pub dof: usize,
     /// max over the poses of |q̈_rapier − q̈_ours|∞ / max(1, |q̈_ours|∞) at rest, dt = 1e-4 s.
     pub qdd_max_rel_error_at_rest: f64,
+    /// Whether q̈ in motion is within [`super::qdd_in_motion_tolerance`] at every step
+    /// of [`IN_MOTION_DTS`].
+    pub qdd_in_motion_passed: bool,
     /// The smallest order fitted to rapier's trajectory errors (one substep per step)
     /// over the runs that move; NaN (`null` in JSON) when none moves.
     pub convergence_order: f64,
     /// [rad or m] rapier's largest position error at the smallest step, over the runs.
     pub trajectory_max_error: f64,
-    /// Whether both fixed tolerances hold.
+    /// The largest [`TrajectoryCheck::ratio`] over the runs that move; NaN (`null`) when
+    /// none moves.
+    pub trajectory_error_ratio: f64,
+    /// Whether every fixed tolerance holds: q̈ at rest, q̈ in motion at every step, the
+    /// convergence order and the trajectory error of every run that moves (and at
+    /// least one run moves).
     pub passed: bool,
     /// The tolerances.
     pub tolerances: Tolerances,
@@ -133,14 +172,26 @@ pub struct Validation {
 }
 
 /// Validates `model` (made friction-free and without enforced limits by
-/// [`comparison_model`]) against its rapier twin; `progress(done, total)` is called as
-/// simulation steps complete (see [`ValidationOptions::total_steps`]).
+/// [`super::comparison_model`]) against its rapier twin, our side being
+/// [`LagrangeDynamics`]; `progress(done, total)` is called as simulation steps complete
+/// (see [`ValidationOptions::total_steps`]).
 pub fn validate(
     model: &Model,
     options: &ValidationOptions,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<Validation, CompareError> {
-    let model = comparison_model(model);
+    validate_with(&mut LagrangeDynamics::new(model), options, progress)
+}
+
+/// [`validate`] with `dynamics` as our side: rapier's twin is built from
+/// `dynamics.model()`, and every acceleration and trajectory of ours comes from
+/// `dynamics`.
+pub fn validate_with(
+    dynamics: &mut dyn Dynamics,
+    options: &ValidationOptions,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<Validation, CompareError> {
+    let model = dynamics.model().clone();
     let n = model.nv();
     if !(options.duration.is_finite() && options.duration > 0.0) {
         return Err(CompareError::BadTime { what: "the duration", value: options.duration });
@@ -163,9 +214,9 @@ pub fn validate(
     poses.extend(random_poses(&model, options.random_states, options.seed));
     let mut torque_sets = vec![zero.clone()];
     torque_sets.extend(torques.clone());
-    let at_rest = qdd_at_rest(&model, &poses, &torque_sets, AT_REST_DT)?;
-    let states = random_states(&model, options.random_states, 1.0, options.seed + 1);
-    let in_motion = qdd_in_motion(&model, &states, &IN_MOTION_DTS)?;
+    let at_rest = qdd_at_rest(dynamics, &poses, &torque_sets, AT_REST_DT)?;
+    let states = random_states(&model, options.random_states, IN_MOTION_SPEED, options.seed + 1);
+    let in_motion = qdd_in_motion(dynamics, &states, &IN_MOTION_DTS)?;
 
     let total = options.total_steps();
     let mut done = 0;
@@ -183,14 +234,24 @@ pub fn validate(
             tau: tau.clone(),
             duration: options.duration,
         };
-        let convergence = study(&model, &scenario, &dts, &mut tick)?;
-        runs.push(Run { name, torques: tau.iter().copied().collect(), convergence });
+        let convergence = study(dynamics, &scenario, &dts, &mut tick)?;
+        let trajectory = TrajectoryCheck::of(&convergence);
+        runs.push(Run { name, torques: tau.iter().copied().collect(), trajectory, convergence });
     }
 
     let moving: Vec<f64> = runs.iter().filter(|r| r.convergence.moved).map(|r| r.convergence.rapier_order).collect();
     let convergence_order = if moving.is_empty() { f64::NAN } else { moving.into_iter().fold(f64::INFINITY, nan_min) };
-    let trajectory_max_error =
-        runs.iter().filter_map(|r| r.convergence.rows.last().map(|row| row.rapier_error)).fold(0.0, nan_max);
+    let trajectory_max_error = runs.iter().map(|r| r.trajectory.rapier_error).fold(0.0, nan_max);
+    let moving_checks: Vec<&TrajectoryCheck> =
+        runs.iter().filter(|r| r.convergence.moved).map(|r| &r.trajectory).collect();
+    let trajectory_error_ratio =
+        if moving_checks.is_empty() { f64::NAN } else { moving_checks.iter().map(|c| c.ratio).fold(0.0, nan_max) };
+    let qdd_in_motion_passed = in_motion.iter().all(|c| c.passed);
+    let passed = at_rest.passed
+        && qdd_in_motion_passed
+        && convergence_order >= MIN_CONVERGENCE_ORDER
+        && !moving_checks.is_empty()
+        && moving_checks.iter().all(|c| c.passed);
     let floors = RapierRobot::new(&model, RapierOptions::with_dt(AT_REST_DT))?
         .inertia_floors()
         .iter()
@@ -200,10 +261,12 @@ pub fn validate(
         model: model.name().to_string(),
         dof: n,
         qdd_max_rel_error_at_rest: at_rest.max_rel_error,
+        qdd_in_motion_passed,
         convergence_order,
         trajectory_max_error,
-        passed: within_tolerances(at_rest.max_rel_error, convergence_order),
-        tolerances: Tolerances { qdd_at_rest: QDD_AT_REST_TOLERANCE, min_convergence_order: MIN_CONVERGENCE_ORDER },
+        trajectory_error_ratio,
+        passed,
+        tolerances: Tolerances::FIXED,
         at_rest,
         in_motion,
         runs,
