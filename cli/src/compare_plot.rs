@@ -51,10 +51,7 @@ pub fn draw(validation: &Validation, path: &Path) -> Result<(), PlotError> {
             name: "rapier, one substep".into(),
             points: validation.in_motion.iter().map(|c| (c.dt, c.max_rel_error)).collect(),
         },
-        Series {
-            name: "tolerance".into(),
-            points: validation.in_motion.iter().map(|c| (c.dt, c.tolerance)).collect(),
-        },
+        Series { name: "tolerance".into(), points: validation.in_motion.iter().map(|c| (c.dt, c.tolerance)).collect() },
     ];
     let title = "accelerations in motion: |qdd_rapier − qdd_ours|∞ / max(1, |qdd_ours|∞) against the step";
     log_log(&areas[panels - 1], title, "step [s]", &motion, &fail)?;

@@ -7,9 +7,9 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use lagrange_rapier::compare::{
-    AT_REST_DT, CompareError, IN_MOTION_SPEED, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, QDD_AT_REST_TOLERANCE,
-    QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation, ValidationOptions, step_label,
-    validate,
+    AT_REST_DT, CompareError, IN_MOTION_SPEED, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER,
+    QDD_AT_REST_TOLERANCE, QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation,
+    ValidationOptions, step_label, validate,
 };
 use nalgebra::DVector;
 
@@ -189,7 +189,8 @@ fn table(v: &Validation, options: &ValidationOptions, name: &str) -> String {
         }
     }
     let order_ok = v.convergence_order >= MIN_CONVERGENCE_ORDER;
-    let _ = writeln!(out, "\nconvergence order {:.3} (≥ {MIN_CONVERGENCE_ORDER}: {})", v.convergence_order, ok(order_ok));
+    let _ =
+        writeln!(out, "\nconvergence order {:.3} (≥ {MIN_CONVERGENCE_ORDER}: {})", v.convergence_order, ok(order_ok));
     for run in v.runs.iter().filter(|r| r.convergence.moved) {
         let t = &run.trajectory;
         let _ = writeln!(

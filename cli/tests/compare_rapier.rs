@@ -39,8 +39,11 @@ fn json_has_the_agreed_fields_and_the_puma_agrees() {
     let (per_second, floor) =
         (tolerances["qdd_in_motion_per_second"].as_f64().unwrap(), tolerances["qdd_in_motion_floor"].as_f64().unwrap());
     for check in in_motion {
-        let (dt, error, tolerance) =
-            (check["dt"].as_f64().unwrap(), check["max_rel_error"].as_f64().unwrap(), check["tolerance"].as_f64().unwrap());
+        let (dt, error, tolerance) = (
+            check["dt"].as_f64().unwrap(),
+            check["max_rel_error"].as_f64().unwrap(),
+            check["tolerance"].as_f64().unwrap(),
+        );
         assert!((tolerance - (per_second * dt + floor)).abs() < 1e-15, "{check}");
         assert_eq!(check["passed"], Value::Bool(error <= tolerance), "{check}");
     }

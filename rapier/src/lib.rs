@@ -52,8 +52,9 @@
 //!   the Coriolis terms (a linearly implicit step that keeps fast spinning links stable),
 //!   and it checks that this does not inject energy, falling back to the plain mass
 //!   matrix when it does. Its q̈ in motion therefore differs from ABA's by O(dt · |q̇|):
-//!   about 1 to 2.5 times dt \[s\] relative at |q̇| ≤ 1 rad/s, shrinking linearly with the
-//!   step.
+//!   up to 2.5 times dt \[s\] relative at |q̇| ≤ 1 rad/s (4.6 times on an
+//!   ill-conditioned sample), shrinking linearly with the step; it is judged within
+//!   [`compare::qdd_in_motion_tolerance`].
 //! - **Substeps.** A rapier step of `dt` runs `num_solver_iterations` (4 by default)
 //!   semi-implicit Euler substeps of `dt / 4`; [`RapierRobot::generalized_acceleration`]
 //!   is the one of the last substep, evaluated where that substep began. Trajectories

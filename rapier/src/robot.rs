@@ -80,8 +80,10 @@ impl RapierRobot {
             x_world_body[i] = x_world_body[parent] * joint.x_parent_joint;
             let inertia = model.inertia(i);
             let com = inertia.com();
-            let (mass, floor) = mass_properties(i, inertia)
-                .ok_or_else(|| RapierError::Inertia { robot: model.name().to_string(), body: model.body_name(i).to_string() })?;
+            let (mass, floor) = mass_properties(i, inertia).ok_or_else(|| RapierError::Inertia {
+                robot: model.name().to_string(),
+                body: model.body_name(i).to_string(),
+            })?;
             floors.extend(floor);
             let x_world_rigid = x_world_body[i] * Transform::from_translation(com);
             let body = world.insert_body(

@@ -5,8 +5,8 @@
 use lagrange::simulate::Integrator;
 use lagrange::{Data, Model, bias, gravity_vector};
 use lagrange_rapier::compare::{
-    CompareError, Dynamics, LagrangeDynamics, MIN_CONVERGENCE_ORDER, RunRequest, Sampler, Validation, ValidationOptions,
-    unit_acceleration_torques, validate_with,
+    CompareError, Dynamics, LagrangeDynamics, MIN_CONVERGENCE_ORDER, RunRequest, Sampler, Validation,
+    ValidationOptions, unit_acceleration_torques, validate_with,
 };
 use nalgebra::DVector;
 

@@ -49,12 +49,26 @@ fn data_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/reference")
 }
 
-/// `got` equals `want` within [`TOL`] × the largest |want| (exactly, when `want` is all zero).
-fn close(what: &str, got: &[f64], want: &[f64]) {
-    assert_eq!(got.len(), want.len(), "{what}: length");
-    let scale = want.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let err = got.iter().zip(want).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
-    assert!(err <= TOL * scale, "{what}: error {err:.3e} > {TOL:e} × {scale:.3e}\n got  {got:?}\n want {want:?}");
+/// The largest relative difference seen, and where.
+#[derive(Default)]
+struct Worst {
+    relative: f64,
+    what: String,
+}
+
+impl Worst {
+    /// `got` equals `want` within [`TOL`] × the largest |want| (exactly, when `want` is
+    /// all zero); remembers the largest relative difference.
+    fn close(&mut self, what: &str, got: &[f64], want: &[f64]) {
+        assert_eq!(got.len(), want.len(), "{what}: length");
+        let scale = want.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let err = got.iter().zip(want).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(err <= TOL * scale, "{what}: error {err:.3e} > {TOL:e} × {scale:.3e}\n got  {got:?}\n want {want:?}");
+        let relative = if err == 0.0 { 0.0 } else { err / scale };
+        if relative > self.relative {
+            *self = Worst { relative, what: what.to_string() };
+        }
+    }
 }
 
 fn flat(rows: &[Vec<f64>]) -> Vec<f64> {
@@ -66,7 +80,7 @@ fn check(urdf_file: &str, reference_file: &str) {
     let model = &robot.model;
     let text = std::fs::read_to_string(data_dir().join(reference_file)).unwrap();
     let reference: Reference = serde_json::from_str(&text).unwrap();
-    close("gravity", model.gravity().as_slice(), &reference.gravity);
+    Worst::default().close("gravity", model.gravity().as_slice(), &reference.gravity);
     // order[k]: our index of Pinocchio's k-th joint.
     let order: Vec<usize> = reference.joint_names.iter().map(|n| model.joint_index(n).expect("same joints")).collect();
     assert_eq!(order.len(), model.nv());
@@ -80,6 +94,8 @@ fn check(urdf_file: &str, reference_file: &str) {
     let to_ref = |v: &DVector<f64>| order.iter().map(|&i| v[i]).collect::<Vec<f64>>();
     let to_ref_matrix =
         |m: &DMatrix<f64>| order.iter().flat_map(|&r| order.iter().map(move |&c| m[(r, c)])).collect::<Vec<f64>>();
+    let mut worst = Worst::default();
+    let mut close = |what: &str, got: &[f64], want: &[f64]| worst.close(what, got, want);
     let mut data = Data::new(model);
     for (s, st) in reference.states.iter().enumerate() {
         let (q, qd, qdd, tau) = (to_ours(&st.q), to_ours(&st.qd), to_ours(&st.qdd), to_ours(&st.tau));
@@ -109,6 +125,7 @@ fn check(urdf_file: &str, reference_file: &str) {
             close(&what("tool jacobian"), &ours, &flat(jac));
         }
     }
+    eprintln!("{reference_file}: largest relative difference {:.1e} ({})", worst.relative, worst.what);
 }
 
 #[test]

@@ -10,8 +10,11 @@ use lagrange::simulate::{Integrator, SimState, Simulator};
 use nalgebra::DVector;
 use serde_json::Value;
 
-/// [rad or rad/s] the largest difference from the Toolbox's fall that passes.
-const FALL_TOLERANCE: f64 = 1e-8;
+/// [rad or rad/s] the largest difference from the Toolbox's fall that passes: both
+/// integrations carry tolerances of 1e-10 over 10 s of a damped fall, and the
+/// difference measured is 3.2e-10 (printed by the test); 5e-10 leaves room for the two
+/// error controllers, not for a modelling error.
+const FALL_TOLERANCE: f64 = 5e-10;
 
 fn reference() -> Value {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("data/reference/rtb_puma560.json");

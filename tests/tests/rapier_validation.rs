@@ -35,8 +35,12 @@ fn every_model_passes_the_full_validation() {
         rows.push(row(&case.name, &v));
     }
     let smallest = rows.first().map_or(String::new(), |(_, dt)| dt.clone());
-    println!("\nFull study: q̈ in motion max rel. error at dt = 1e-2, 1e-3, 1e-4, 1e-5 s; order and the error at {smallest} s");
-    println!("the worse of the gravity and torque runs; ratio = rapier's error / our euler's at {smallest} s (worst run);");
+    println!(
+        "\nFull study: q̈ in motion max rel. error at dt = 1e-2, 1e-3, 1e-4, 1e-5 s; order and the error at {smallest} s"
+    );
+    println!(
+        "the worse of the gravity and torque runs; ratio = rapier's error / our euler's at {smallest} s (worst run);"
+    );
     println!("energy drifts of the gravity run at {smallest} s.\n");
     println!(
         "| model | q̈ at rest | q̈ in motion 1e-2 / 1e-3 / 1e-4 / 1e-5 | order | error at {smallest} s [rad or m] | ratio to our euler | rapier drift [J] | our euler drift [J] |"

@@ -33,17 +33,17 @@ pub use convergence::{Convergence, ConvergenceRow, REFERENCE, fit_order, study};
 pub use dynamics::{Dynamics, LagrangeDynamics, RunRequest, Sampler};
 pub use error::CompareError;
 pub use poses::{random_poses, random_states};
+pub use scenario::Scenario;
 pub use step_label::step_label;
 pub use tolerances::{
     MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, QDD_AT_REST_TOLERANCE, QDD_IN_MOTION_FLOOR,
     QDD_IN_MOTION_PER_SECOND, Tolerances, qdd_in_motion_tolerance,
 };
 pub use torques::{saturated, unit_acceleration_torques};
-pub use scenario::Scenario;
 pub use trajectory::{Engine, Trajectory, simulate};
 pub use validation::{
-    AT_REST_DT, FloorReport, IN_MOTION_DTS, IN_MOTION_SPEED, Run, TrajectoryCheck, Validation, ValidationOptions, validate,
-    validate_with,
+    AT_REST_DT, FloorReport, IN_MOTION_DTS, IN_MOTION_SPEED, Run, TrajectoryCheck, Validation, ValidationOptions,
+    validate, validate_with,
 };
 
 /// `model` as both simulators compare it: the actuators' friction and DC motors

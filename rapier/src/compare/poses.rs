@@ -36,9 +36,7 @@ fn pose(model: &Model, rng: &mut ChaCha8Rng) -> DVector<f64> {
         model.nv(),
         model.joints().iter().map(|j| match j.limits {
             // A width that overflows (limits near ±f64::MAX) would make the range panic.
-            Some(l) if l.lower < l.upper && (l.upper - l.lower).is_finite() => {
-                rng.random_range(l.lower..=l.upper)
-            }
+            Some(l) if l.lower < l.upper && (l.upper - l.lower).is_finite() => rng.random_range(l.lower..=l.upper),
             _ if j.kind.is_rotational() => rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI),
             _ => rng.random_range(-PRISMATIC_RANGE..=PRISMATIC_RANGE),
         }),

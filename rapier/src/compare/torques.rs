@@ -27,8 +27,10 @@ pub fn saturated(model: &Model, tau: &DVector<f64>) -> Result<DVector<f64>, Comp
         .iter()
         .zip(model.joints())
         .map(|(&t, j)| {
-            clamp_to_effort(t, j.effort_limit)
-                .ok_or_else(|| CompareError::EffortLimit { joint: j.name.clone(), limit: j.effort_limit.unwrap_or(f64::NAN) })
+            clamp_to_effort(t, j.effort_limit).ok_or_else(|| CompareError::EffortLimit {
+                joint: j.name.clone(),
+                limit: j.effort_limit.unwrap_or(f64::NAN),
+            })
         })
         .collect();
     Ok(DVector::from_vec(clamped?))

@@ -10,7 +10,9 @@ use super::acceleration::{AccelerationCheck, qdd_at_rest, qdd_in_motion};
 use super::convergence::{Convergence, study};
 use super::poses::{random_poses, random_states};
 use super::torques::saturated;
-use super::{CompareError, Dynamics, LagrangeDynamics, Scenario, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Tolerances};
+use super::{
+    CompareError, Dynamics, LagrangeDynamics, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Scenario, Tolerances,
+};
 use crate::{InertiaFloor, RapierOptions, RapierRobot};
 
 /// \[s\] rapier's step for the accelerations at rest.
