@@ -36,7 +36,7 @@ fn every_model_agrees_with_rapier_on_a_short_study() {
         }
         assert!(v.convergence_order >= MIN_CONVERGENCE_ORDER, "{}: order {}", case.name, v.convergence_order);
         for run in &v.runs {
-            assert!(!run.convergence.moved || run.trajectory.passed, "{}: {:?}", case.name, run.trajectory);
+            assert!(run.trajectory.passed, "{}: {:?}", case.name, run.trajectory);
         }
         assert!(v.passed, "{}", case.name);
         // The torque run moves every robot, so the order is never left undefined.

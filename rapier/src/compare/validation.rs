@@ -106,7 +106,9 @@ pub struct TrajectoryCheck {
     pub ratio: f64,
     /// The largest ratio that passes, [`MAX_TRAJECTORY_ERROR_RATIO`].
     pub tolerance: f64,
-    /// Whether the run moves and the ratio is within the tolerance.
+    /// Whether the ratio is within the tolerance; a run that does not move has no
+    /// error to judge and passes (the validation then needs another run that moves:
+    /// its convergence order is NaN otherwise).
     pub passed: bool,
 }
 
@@ -123,7 +125,7 @@ impl TrajectoryCheck {
             euler_error,
             ratio,
             tolerance: MAX_TRAJECTORY_ERROR_RATIO,
-            passed: ratio <= MAX_TRAJECTORY_ERROR_RATIO,
+            passed: !convergence.moved || ratio <= MAX_TRAJECTORY_ERROR_RATIO,
         }
     }
 }
@@ -186,8 +188,9 @@ pub fn validate(
 }
 
 /// [`validate`] with `dynamics` as our side: rapier's twin is built from
-/// `dynamics.model()`, and every acceleration and trajectory of ours comes from
-/// `dynamics`.
+/// `dynamics.model()` (which should be a [`super::comparison_model`]: rapier has no
+/// friction, motors or stops), and every acceleration and trajectory of ours comes
+/// from `dynamics`.
 pub fn validate_with(
     dynamics: &mut dyn Dynamics,
     options: &ValidationOptions,
@@ -249,11 +252,11 @@ pub fn validate_with(
     let trajectory_error_ratio =
         if moving_checks.is_empty() { f64::NAN } else { moving_checks.iter().map(|c| c.ratio).fold(0.0, nan_max) };
     let qdd_in_motion_passed = in_motion.iter().all(|c| c.passed);
+    // A NaN order (nothing moves) fails.
     let passed = at_rest.passed
         && qdd_in_motion_passed
         && convergence_order >= MIN_CONVERGENCE_ORDER
-        && !moving_checks.is_empty()
-        && moving_checks.iter().all(|c| c.passed);
+        && runs.iter().all(|r| r.trajectory.passed);
     let floors = RapierRobot::new(&model, RapierOptions::with_dt(AT_REST_DT))?
         .inertia_floors()
         .iter()
