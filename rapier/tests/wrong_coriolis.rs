@@ -1,12 +1,13 @@
 //! The comparison judges the velocity-dependent terms: with a deliberately wrong
 //! Coriolis term on our side (10 % too much C(q, q̇) q̇), q̈ at rest still agrees with
-//! rapier, but q̈ in motion and the trajectories do not, and the validation fails.
+//! rapier, but q̈ in motion and the trajectories do not, and the validation fails; 1 %
+//! too much still fails q̈ in motion at the smallest step.
 
 use lagrange::simulate::Integrator;
 use lagrange::{Data, Model, bias, gravity_vector};
 use lagrange_rapier::compare::{
-    CompareError, Dynamics, LagrangeDynamics, MIN_CONVERGENCE_ORDER, RunRequest, Sampler, Validation,
-    ValidationOptions, unit_acceleration_torques, validate_with,
+    CompareError, Dynamics, IN_MOTION_DTS, LagrangeDynamics, MIN_CONVERGENCE_ORDER, RunRequest, Sampler, Validation,
+    ValidationOptions, qdd_in_motion, unit_acceleration_torques, validate_with,
 };
 use nalgebra::DVector;
 
@@ -124,4 +125,23 @@ fn ten_percent_too_much_coriolis_fails_in_motion_and_on_trajectories() {
     assert!(v.runs.iter().all(|r| !r.trajectory.passed), "{}", summary(&v));
     assert!(v.convergence_order < MIN_CONVERGENCE_ORDER, "{}", summary(&v));
     assert!(!v.passed);
+}
+
+#[test]
+fn one_percent_too_much_coriolis_fails_in_motion_at_the_smallest_step() {
+    // The in-motion check alone (no trajectories): at dt = 1e-5 s its tolerance is
+    // 1.1e-3, and 1 % of the Puma's velocity terms is about 1.5e-3 of its q̈.
+    let robot = lagrange::robots::builtin("puma560").unwrap();
+    let mut wrong = WrongCoriolis::new(&robot.model, 0.01);
+    // The states `validate` takes.
+    let states = ValidationOptions::new(wrong.model()).in_motion_states(wrong.model());
+    let checks = qdd_in_motion(&mut wrong, &states, &IN_MOTION_DTS).unwrap();
+    let smallest = checks.last().unwrap();
+    eprintln!(
+        "Coriolis × 1.01 at dt = {:e} s: {:.2e} (≤ {:.2e})",
+        smallest.dt, smallest.max_rel_error, smallest.tolerance
+    );
+    assert!(!smallest.passed, "{smallest:?}");
+    let mut right = WrongCoriolis::new(&robot.model, 0.0);
+    assert!(qdd_in_motion(&mut right, &states, &IN_MOTION_DTS).unwrap().iter().all(|c| c.passed));
 }

@@ -71,6 +71,12 @@ impl ValidationOptions {
         (0..self.levels).rev().map(|k| self.smallest_dt * 2f64.powi(k as i32)).collect()
     }
 
+    /// The random states [`validate`] compares q̈ in motion at: `random_states` of them,
+    /// |q̇| ≤ [`IN_MOTION_SPEED`], seeded by `seed + 1` (the poses at rest use `seed`).
+    pub fn in_motion_states(&self, model: &Model) -> Vec<(DVector<f64>, DVector<f64>)> {
+        random_states(model, self.random_states, IN_MOTION_SPEED, self.seed + 1)
+    }
+
     /// How many simulation steps [`validate`] takes in all (for a progress bar).
     pub fn total_steps(&self) -> u64 {
         let runs = 1 + self.torques.is_some() as u64;
@@ -220,7 +226,7 @@ pub fn validate_with(
     let mut torque_sets = vec![zero.clone()];
     torque_sets.extend(torques.clone());
     let at_rest = qdd_at_rest(dynamics, &poses, &torque_sets, AT_REST_DT)?;
-    let states = random_states(&model, options.random_states, IN_MOTION_SPEED, options.seed + 1);
+    let states = options.in_motion_states(&model);
     let in_motion = qdd_in_motion(dynamics, &states, &IN_MOTION_DTS)?;
 
     let total = options.total_steps();
