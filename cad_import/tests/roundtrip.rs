@@ -163,18 +163,15 @@ fn a_robot_toml_with_motors_round_trips_through_urdf_and_robot_toml() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// Simscape → URDF → Model equals Simscape → Model, for the exports kept in the
-/// repository (and the four-bar and hexapod when the sample collection is here).
+/// Simscape → URDF → Model equals Simscape → Model, for every Simscape export of the
+/// samples (the collection when present, else those the repository keeps, with a
+/// `SKIPPED:` note).
 #[test]
 fn simscape_exports_convert_to_urdfs_that_read_back_as_the_same_model() {
     use lagrange_cad::simscape::{SimscapeOptions, load as load_simscape};
-    let files = [
-        Some(common::kept("sm1g_icub_heidelberg01_legs_creo/LEGS_MECHANISM.xml")),
-        Some(common::kept("sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml")),
-        common::sample("sm1g_fourbar_proe_lbm_in/fourbar.xml"),
-        common::sample("sm2g_v1_hexapod_link1_solidworks/Link1.xml"),
-    ];
-    for path in files.into_iter().flatten() {
+    let files = common::sample_files("sm", &[".xml"]);
+    assert!(files.len() >= 2, "at least the two kept exports: {files:?}");
+    for path in files {
         let first = load_simscape(&path, &SimscapeOptions::default()).expect("the sample imports");
         let second = round_trip(&first, &path);
         assert_same_model(&first.model, &second.model);
