@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every fuzz target of lagrange_cad's readers (fuzz_targets/*.rs) for a while.
+# Runs every fuzz target (fuzz_targets/*.rs, as `cargo fuzz list` names them: the readers of
+# lagrange_cad, and urdf_simulate, the simulator on every URDF that imports) for a while.
 #
 #   fuzz/run.sh [SECONDS_PER_TARGET]        (default 60)
 #

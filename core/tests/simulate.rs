@@ -3,64 +3,14 @@
 //! Coulomb friction that sticks, stops that hold, save/restore, zero allocation.
 
 mod common;
+mod sim_common;
 
 use common::*;
+use sim_common::*;
 use lagrange::actuator::{Coulomb, DcMotor};
 use lagrange::simulate::*;
 use lagrange::*;
 use nalgebra::{DVector, Matrix3, Vector3};
-
-/// A rod of mass `m` \[kg\] and length `l` \[m\] hinged at one end about y, gravity −z;
-/// q = 0 hangs straight down.
-fn pendulum(m: f64, l: f64, actuator: Actuator, limits: Option<PositionLimits>) -> Model {
-    let rod = SpatialInertia::from_mass_com_inertia(
-        m,
-        Vector3::new(0.0, 0.0, -l / 2.0),
-        Matrix3::from_diagonal(&Vector3::new(m * l * l / 12.0, m * l * l / 12.0, 1e-6)),
-    );
-    let mut joint = JointSpec::new(
-        "hinge",
-        JointType::Moving(JointKind::Revolute),
-        "base",
-        "rod",
-        Transform::identity(),
-        Vector3::y(),
-    );
-    joint.actuator = actuator;
-    joint.limits = limits;
-    let mut b = ModelBuilder::new("pendulum");
-    b.add_link("base", SpatialInertia::zero()).add_link("rod", rod).add_joint(joint);
-    b.build().unwrap()
-}
-
-/// Example 5.2's geared arm with a DC motor (parameters of our choosing).
-fn geared_arm(inductance: f64) -> (Model, f64, f64) {
-    let motor = DcMotor {
-        resistance: 1.2,
-        inductance,
-        torque_constant: 0.05,
-        back_emf: 0.05,
-        voltage_limit: None,
-        current_limit: None,
-    };
-    let a = Actuator {
-        gear_ratio: 20.0,
-        rotor_inertia: 3e-5,
-        motor_viscous: 2e-5,
-        joint_viscous: 0.01,
-        motor: Some(motor),
-        ..Actuator::default()
-    };
-    (pendulum(0.8, 0.4, a, None), 0.8, 0.4)
-}
-
-fn run(sim: &mut Simulator, state: &mut SimState, seconds: f64, mut each: impl FnMut(&mut Simulator, &SimState)) {
-    let steps = (seconds / sim.dt()).round() as usize;
-    for _ in 0..steps {
-        sim.step(state).unwrap();
-        each(sim, state);
-    }
-}
 
 #[test]
 fn dc_motor_speed_follows_equation_5_13() {
@@ -241,32 +191,198 @@ fn stops_hold_without_letting_the_joint_through_or_adding_energy() {
     }
 }
 
-#[test]
-fn singular_pose_runs_without_nan() {
-    // A stretched-out arm (a kinematic singularity) falling under gravity for 10 s.
-    let model = random_tree(8, 6);
-    let mut sim = Simulator::new(model, Integrator::Rk4, 1e-3).unwrap();
-    let mut state = SimState::at_rest(DVector::zeros(6));
-    run(&mut sim, &mut state, 10.0, |_, _| {});
-    assert!(state.q.iter().all(|x| x.is_finite()));
+/// The smallest and largest singular values of frame `frame`'s Jacobian at `q`.
+fn jacobian_singular_values(model: &Model, q: &DVector<f64>, frame: usize) -> (f64, f64) {
+    let mut data = Data::new(model);
+    frame_jacobian(model, &mut data, q, frame, Expressed::World);
+    let sv = data.jacobian.clone().svd(false, false).singular_values;
+    (sv.min(), sv.max())
 }
 
 #[test]
-fn a_saved_state_resumes_bit_for_bit() {
-    for integrator in [Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 }] {
-        let (model, _, _) = geared_arm(1e-3);
+fn singular_pose_runs_without_nan() {
+    // The Puma 560 at qz: q5 = 0 lines the wrist's axes 4 and 6 up, so the tool
+    // Jacobian loses rank (its smallest singular value is round-off, against 1e-2 of
+    // the largest at qn). From there: a fall of 10 s under gravity, then holding qz by
+    // computed torque against a wrench on the tool (which enters through Jᵀ).
+    let robot = robots::builtin("puma560").unwrap();
+    let model = robot.model;
+    let pose = |name: &str| robot.poses.iter().find(|(n, _)| *n == name).unwrap().1.clone();
+    let tool = model.frame_id("link6").unwrap();
+    let (smallest, largest) = jacobian_singular_values(&model, &pose("qz"), tool);
+    assert!(smallest < 1e-12 * largest, "qz: σ_min {smallest:e}, σ_max {largest}");
+    let (smallest, largest) = jacobian_singular_values(&model, &pose("qn"), tool);
+    assert!(smallest > 1e-2 * largest, "qn is not singular: σ_min {smallest:e}, σ_max {largest}");
+
+    let mut sim = Simulator::new(model.clone(), Integrator::Rk4, 1e-3).unwrap();
+    let mut state = SimState::at_rest(pose("qz"));
+    run(&mut sim, &mut state, 10.0, |_, _| {});
+    assert!(state.q.iter().chain(state.qd.iter()).all(|x| x.is_finite()));
+    assert!((state.q.clone() - pose("qz")).amax() > 0.1, "it fell");
+
+    let mut sim = Simulator::new(model, Integrator::Rk4, 1e-3).unwrap();
+    sim.set_commands(&pose("qz").iter().map(|&q| Command::Position { q, qd: 0.0 }).collect::<Vec<_>>()).unwrap();
+    sim.add_external_wrench(tool, Force::new(Vector3::new(0.0, 5.0, -10.0), Vector3::new(0.5, 0.0, 0.2)));
+    let mut state = SimState::at_rest(pose("qz"));
+    run(&mut sim, &mut state, 2.0, |_, s| assert!(s.q.iter().all(|x| x.is_finite())));
+    assert!((state.q.clone() - pose("qz")).amax() < 0.1, "held near qz: {}", state.q);
+}
+
+#[test]
+fn an_external_wrench_enters_as_the_frame_jacobian_transpose() {
+    // What the environment applies on the robot, on a frame off its body's origin,
+    // in the frame's axes: q̈ = ABA(q, q̇, τ + J_frameᵀ w) with the frame's local
+    // Jacobian (1e-10), free and with a joint stuck by friction.
+    let model = random_tree(21, 5);
+    let frame = (0..model.frames().len())
+        .rev()
+        .find(|&f| model.frames()[f].body == model.nv() && model.frames()[f].x_body_frame.translation.norm() > 0.1)
+        .unwrap_or(model.frames().len() - 1);
+    let w = Force::new(Vector3::new(3.0, -1.0, 2.0), Vector3::new(-0.5, 0.8, 0.3));
+    let wrench = nalgebra::Vector6::new(w.force.x, w.force.y, w.force.z, w.torque.x, w.torque.y, w.torque.z);
+    let mut r = rng(5);
+    let mut sim = Simulator::new(model.clone(), Integrator::Rk4, 1e-3).unwrap();
+    sim.add_external_wrench(frame, w);
+    let tau = DVector::from_vec(vec![0.3, -0.2, 0.1, 0.0, 0.4]);
+    sim.set_commands(&tau.iter().map(|&t| Command::Torque(t)).collect::<Vec<_>>()).unwrap();
+    let mut data = Data::new(&model);
+    for _ in 0..5 {
+        let mut state = SimState::at_rest(random_vector(&mut r, 5, 1.0));
+        state.qd = random_vector(&mut r, 5, 1.0);
+        sim.evaluate(&state);
+        frame_jacobian(&model, &mut data, &state.q, frame, Expressed::Local);
+        let generalised = data.jacobian.transpose() * wrench;
+        let expected = aba(&model, &mut data, &state.q, &state.qd, &(&tau + generalised)).clone();
+        let error = (sim.acceleration() - &expected).amax();
+        assert!(error < 1e-10 * scale_of(expected.as_slice()), "q̈ {} vs {expected}", sim.acceleration());
+    }
+}
+
+#[test]
+fn a_robot_without_moving_joints_steps_in_time_only() {
+    let mut b = ModelBuilder::new("statue");
+    b.add_link("base", SpatialInertia::zero()).add_link("plinth", rod(3.0, 0.5));
+    b.add_joint(JointSpec::new("weld", JointType::Fixed, "base", "plinth", Transform::identity(), Vector3::z()));
+    let model = b.build().unwrap();
+    assert_eq!(model.nv(), 0);
+    for integrator in
+        [Integrator::SemiImplicitEuler, Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 }]
+    {
         let mut sim = Simulator::new(model.clone(), integrator, 1e-3).unwrap();
-        sim.set_command(0, Command::Voltage(5.0)).unwrap();
-        let mut unbroken = SimState::at_rest(DVector::from_element(1, 0.2));
-        run(&mut sim, &mut unbroken, 1.0, |_, _| {});
-        let mut first = SimState::at_rest(DVector::from_element(1, 0.2));
-        let mut sim2 = Simulator::new(model, integrator, 1e-3).unwrap();
-        sim2.set_command(0, Command::Voltage(5.0)).unwrap();
-        run(&mut sim2, &mut first, 0.5, |_, _| {});
-        let saved = serde_json::to_string(&first).unwrap();
-        let mut resumed: SimState = serde_json::from_str(&saved).unwrap();
-        run(&mut sim2, &mut resumed, 0.5, |_, _| {});
-        assert_eq!(resumed, unbroken, "{integrator:?}");
+        sim.add_external_wrench(model.frame_id("plinth").unwrap(), Force::new(Vector3::x(), Vector3::zeros()));
+        let mut state = SimState::at_rest(DVector::zeros(0));
+        run(&mut sim, &mut state, 0.01, |_, _| {});
+        assert!((state.time - 0.01).abs() < 1e-15, "{integrator:?}: t = {}", state.time);
+        assert_eq!(state.energy, EnergyLedger::default());
+        assert_eq!(sim.mechanical_energy(&state), 0.0);
+    }
+}
+
+#[test]
+fn the_simulator_refuses_what_it_cannot_simulate() {
+    // A model whose actuators were changed after the build, tolerances that accept no
+    // step, a state without a time: errors naming the value, never a panic.
+    let model = pendulum(1.0, 0.4, Actuator::default(), None);
+    let broken = model.with_actuators(&[Actuator { rotor_inertia: -1.0, ..Actuator::default() }]);
+    assert_eq!(
+        Simulator::new(broken, Integrator::Rk4, 1e-3).err().unwrap().to_string(),
+        "robot `pendulum` cannot be simulated: joint `hinge`: the rotor inertia is -1 kg m², expected a finite number ≥ 0"
+    );
+    let limited = DcMotor { current_limit: Some(-2.0), ..DcMotor::new(1.0, 0.0, 0.1, 0.1).unwrap() };
+    let broken = model.with_actuators(&[Actuator { motor: Some(limited), ..Actuator::default() }]);
+    assert!(matches!(Simulator::new(broken, Integrator::Rk4, 1e-3), Err(SimError::Model { .. })));
+    let nan_gravity = model.with_gravity(Vector3::new(0.0, 0.0, f64::NAN));
+    assert!(matches!(Simulator::new(nan_gravity, Integrator::Rk4, 1e-3), Err(SimError::Model { .. })));
+    for (rtol, atol) in [(0.0, 0.0), (-1e-6, 1e-9), (f64::NAN, 1e-9), (1e-6, f64::INFINITY)] {
+        let err = Simulator::new(model.clone(), Integrator::DormandPrince { rtol, atol }, 1e-3).err().unwrap();
+        assert_eq!(
+            err.to_string(),
+            format!("the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers ≥ 0, not both 0")
+        );
+    }
+    let mut sim = Simulator::new(model, Integrator::DormandPrince { rtol: 1e-6, atol: 1e-9 }, 1e-3).unwrap();
+    let mut state = SimState::at_rest(DVector::zeros(1));
+    state.time = f64::NAN;
+    assert_eq!(sim.step(&mut state).unwrap_err().to_string(), "the state's time is NaN; expected a finite number");
+    state.time = 0.0;
+    state.step_size = -1.0;
+    assert_eq!(
+        sim.step(&mut state).unwrap_err().to_string(),
+        "the state's step size is -1; expected a finite number ≥ 0"
+    );
+}
+
+/// The resume test's robot: a shoulder with asymmetric Coulomb friction (it sticks
+/// and slips), an elbow between stops driven by the PD controller, a wrist driven by
+/// a DC motor with inductance (its current a state).
+fn sticky_stopped_motorised_arm() -> Model {
+    let shoulder = Actuator {
+        joint_coulomb: Coulomb { positive: 1.2, negative: -1.6 },
+        joint_viscous: 0.05,
+        ..Actuator::default()
+    };
+    let motor = DcMotor::new(1.5, 1e-3, 0.04, 0.04).unwrap();
+    let wrist = Actuator { gear_ratio: 30.0, rotor_inertia: 2e-5, motor: Some(motor), ..Actuator::default() };
+    let stops = PositionLimits { lower: -0.3, upper: 0.3, enforced: true };
+    planar_chain("resumed", &[(shoulder, None), (Actuator::default(), Some(stops)), (wrist, None)])
+}
+
+/// The commands at step `i` of the resume test: the elbow's target flips beyond its
+/// stops every 0.3 s, the wrist's voltage every 0.5 s.
+fn scripted_commands(i: usize) -> [Command; 3] {
+    let target = if (i / 300) % 2 == 0 { 0.6 } else { -0.6 };
+    let volts = if (i / 500) % 2 == 0 { 4.0 } else { -4.0 };
+    [Command::Torque(0.0), Command::Position { q: target, qd: 0.0 }, Command::Voltage(volts)]
+}
+
+/// A fresh simulator for the resume test, its controller set.
+fn resume_simulator(model: &Model, integrator: Integrator) -> Simulator {
+    let mut sim = Simulator::new(model.clone(), integrator, 1e-3).unwrap();
+    sim.set_controller(Controller::Pd, &[Gains { kp: 60.0, kd: 3.0 }; 3]).unwrap();
+    sim
+}
+
+#[test]
+fn a_saved_state_resumes_bit_for_bit_in_a_fresh_simulator() {
+    // Sticking and slipping, stops hit and held, a controller and a motor current: an
+    // unbroken run against runs resumed from its states saved as JSON, each in a new
+    // simulator, at several points (the first step, mid-slip, against a stop, …).
+    let model = sticky_stopped_motorised_arm();
+    let steps = 2000;
+    for integrator in
+        [Integrator::SemiImplicitEuler, Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 }]
+    {
+        let mut sim = resume_simulator(&model, integrator);
+        let mut state = SimState::at_rest(DVector::from_vec(vec![0.4, 0.0, 0.0]));
+        let mut unbroken = vec![state.clone()];
+        for i in 0..steps {
+            sim.set_commands(&scripted_commands(i)).unwrap();
+            sim.step(&mut state).unwrap();
+            unbroken.push(state.clone());
+        }
+        // The run does what the claim is about.
+        let stuck = unbroken.windows(2).filter(|w| w[1].qd[0] == 0.0 && w[1].q[0] == w[0].q[0]).count();
+        let slipping = unbroken.iter().filter(|s| s.qd[0] != 0.0).count();
+        let on_stop = unbroken.iter().filter(|s| s.q[1].abs() == 0.3 && s.qd[1] == 0.0).count();
+        assert!(stuck > 50 && slipping > 50, "{integrator:?}: shoulder stuck {stuck}, slipping {slipping} steps");
+        assert!(on_stop > 50, "{integrator:?}: the elbow rests on a stop {on_stop} steps");
+        assert!(state.energy.impacts > 0.0 && state.energy.friction > 0.0 && state.energy.electrical != 0.0);
+
+        for saved_at in [1, 417, 1000, 1533] {
+            let json = serde_json::to_string(&unbroken[saved_at]).unwrap();
+            let mut resumed: SimState = serde_json::from_str(&json).unwrap();
+            let mut fresh = resume_simulator(&model, integrator);
+            for i in saved_at..steps {
+                fresh.set_commands(&scripted_commands(i)).unwrap();
+                fresh.step(&mut resumed).unwrap();
+                assert_eq!(
+                    bits(&resumed),
+                    bits(&unbroken[i + 1]),
+                    "{integrator:?}: saved at step {saved_at}, step {} differs",
+                    i + 1
+                );
+            }
+        }
     }
 }
 

@@ -115,7 +115,9 @@ fn warn_inertia_defects(doc: &Document, path: &[Step], mass: f64, inertia: &Matr
 fn build_error(doc: &Document, rows: &[RawDhRow], source: BuildError) -> ImportError {
     let row = match &source {
         BuildError::DuplicateJoint { name } => rows.iter().enumerate().filter(|(_, r)| &r.joint == name).nth(1),
-        BuildError::ZeroAxis { joint, .. } => rows.iter().enumerate().find(|(_, r)| &r.joint == joint),
+        BuildError::ZeroAxis { joint, .. }
+        | BuildError::BadJointValue { joint, .. }
+        | BuildError::InvertedLimits { joint, .. } => rows.iter().enumerate().find(|(_, r)| &r.joint == joint),
         BuildError::NonFinite { what, .. } => {
             rows.iter().enumerate().find(|(_, r)| what.contains(&format!("`{}`", r.joint)))
         }

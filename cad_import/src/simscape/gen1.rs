@@ -83,6 +83,7 @@ pub(crate) fn read(doc: &roxmltree::Document, file: &Path, _options: &SimscapeOp
             continue;
         };
         for frame in frames {
+            graph.warnings.extend(frame.orientation_warning.clone());
             let Some(reference) = frame.reference else { continue };
             let value = FrameRef { body: index, x_world_frame: frame.x_world_frame };
             if refs.insert(reference, value).is_some() {

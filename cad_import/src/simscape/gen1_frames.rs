@@ -6,14 +6,17 @@ use lagrange::Transform;
 use nalgebra::Matrix3;
 use roxmltree::Node;
 
+use super::super::graph::{RotationTolerance, Snapped, snapped_rotation};
 use super::super::units::Quantity;
 use super::xml::{Doc, string};
-use crate::ImportError;
+use crate::{ImportError, Warning};
 use crate::urdf::xml::{Site, child};
 
-/// \[1\] how far from orthonormal an orientation may be (the exports round to six
-/// significant digits) before it is refused; closer ones are orthonormalised.
-const ORTHONORMAL_TOLERANCE: f64 = 1e-4;
+/// How far from orthonormal an orientation may be. The exports round to six
+/// significant digits: the samples' orientations are off by up to 9.6e-7 (max
+/// |RᵀR − I|; 8.9e-7 in the four-bar, 9.6e-7 in the iCub legs), so 5e-6 is rounding;
+/// up to 1e-4 an orientation is snapped with a warning, beyond it is refused.
+const TOLERANCE: RotationTolerance = RotationTolerance { rounding: 5e-6, refused: 1e-4 };
 
 /// A `<Frame>` that defines a frame (not a `<Frame ref="…"/>` reference).
 #[derive(Clone, Debug)]
@@ -32,6 +35,8 @@ pub(super) struct RawFrame<'a> {
     pub(super) metre: f64,
     /// The `<Frame>` element.
     pub(super) site: Site,
+    /// Set when its orientation was off orthonormal by more than rounding.
+    pub(super) orientation_warning: Option<Warning>,
 }
 
 /// Reads a `<Frame>` element with its position and orientation.
@@ -45,8 +50,9 @@ pub(super) fn frame<'a>(doc: &Doc<'a, '_>, node: Node<'a, '_>) -> Result<RawFram
     let position = nalgebra::Vector3::from(doc.child_numbers::<3>(node, "position")?) * metre;
     let orientation = doc.required_child(node, "orientation")?;
     let values = doc.numbers::<9>(orientation)?;
-    let rotation = rotation(&Matrix3::from_column_slice(&values))
-        .ok_or_else(|| not_a_rotation(&doc.site(orientation), orientation))?;
+    let site = doc.site(orientation);
+    let Snapped { rotation, warning } = snapped_rotation(&Matrix3::from_column_slice(&values), TOLERANCE, &site)
+        .ok_or_else(|| not_a_rotation(&site, orientation))?;
     Ok(RawFrame {
         name: doc.required_string(node, "name")?,
         display_name: child(node, "displayName").map(string).unwrap_or(""),
@@ -55,6 +61,7 @@ pub(super) fn frame<'a>(doc: &Doc<'a, '_>, node: Node<'a, '_>) -> Result<RawFram
         position_unit: child(node, "positionUnits").map(string).unwrap_or(""),
         metre,
         site: doc.site(node),
+        orientation_warning: warning,
     })
 }
 
@@ -75,18 +82,6 @@ pub(super) fn expect_string(doc: &Doc, node: Node, tag: &str, expected: &str, wh
     })
 }
 
-/// The rotation nearest to `m` (`U Vᵀ` of its singular value decomposition), if `m`
-/// is a rotation up to rounding (not a mirror, not a shear).
-pub(super) fn rotation(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
-    let deviation = (m.transpose() * m - Matrix3::identity()).abs().max();
-    // NaN deviations fail the first test.
-    let near = deviation.is_finite() && deviation <= ORTHONORMAL_TOLERANCE;
-    if !near || m.determinant() <= 0.0 {
-        return None;
-    }
-    super::super::graph::nearest_rotation(m)
-}
-
 fn not_a_rotation(site: &Site, node: Node) -> ImportError {
     ImportError::Unsupported {
         location: site.location.clone(),
@@ -99,14 +94,35 @@ fn not_a_rotation(site: &Site, node: Node) -> ImportError {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::Location;
+
+    fn site() -> Site {
+        Site { location: Location { file: "robot.xml".into(), line: 3, column: 5 }, element: "<orientation>".into() }
+    }
+
+    fn rotation(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+        snapped_rotation(m, TOLERANCE, &site()).map(|s| s.rotation)
+    }
 
     #[test]
-    fn rounded_rotations_are_orthonormalised() {
+    fn rounded_rotations_are_orthonormalised_silently() {
         // PRT0001's CG frame in the four-bar sample, rounded to six digits.
         let m = Matrix3::from_column_slice(&[-0.319989, 0.947421, 0.0, 0.0, 0.0, 1.0, 0.947421, 0.319989, 0.0]);
-        let r = rotation(&m).unwrap_or_else(Matrix3::zeros);
+        let snapped = snapped_rotation(&m, TOLERANCE, &site()).expect("a rotation");
+        let r = snapped.rotation;
         assert!((r.transpose() * r - Matrix3::identity()).abs().max() < 1e-15);
         assert!((r - m).abs().max() < 1e-6);
+        assert!(snapped.warning.is_none());
+    }
+
+    #[test]
+    fn orientations_off_by_more_than_rounding_are_snapped_with_a_warning() {
+        // Three digits: off by 1.6e-5.
+        let m = Matrix3::from_column_slice(&[-0.32, 0.947, 0.0, 0.0, 0.0, 1.0, 0.947, 0.32, 0.0]);
+        let snapped = snapped_rotation(&m, TOLERANCE, &site()).expect("a rotation");
+        let warning = snapped.warning.expect("a warning");
+        assert_eq!(warning.location.map(|l| (l.line, l.column)), Some((3, 5)));
+        assert!(warning.message.starts_with("the orientation is off orthonormal by 1.6"), "{}", warning.message);
     }
 
     #[test]

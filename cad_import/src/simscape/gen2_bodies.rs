@@ -11,13 +11,18 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::DataUnits;
 use super::raw::{RawDocument, RawInstance, RawPart, RawUnits};
-use crate::simscape::graph::{Body, Graph, Joint, JointKind, Mesh, locate_mesh};
+use crate::simscape::graph::{
+    Body, Graph, Joint, JointKind, Mesh, RotationTolerance, Snapped, locate_mesh, orthonormality_error, snapped_rotation,
+};
 use crate::simscape::units::{Quantity, to_si};
 use crate::urdf::xml::Site;
 use crate::{ImportError, WarningKind};
 
-/// \[dimensionless\] how far `RᵀR` may be from the identity before a rotation is refused.
-const ROTATION_TOLERANCE: f64 = 1e-6;
+/// How far from orthonormal an instance's rotation may be. The exports write full
+/// double precision: the samples' rotations are off by up to 1.1e-15 (max |RᵀR − I|;
+/// 1.1e-15 in the iCub wrist, 4.4e-16 in the hexapod and the pendulum), so 1e-12 is
+/// rounding; up to 1e-6 a rotation is snapped with a warning, beyond it is refused.
+const ROTATION_TOLERANCE: RotationTolerance = RotationTolerance { rounding: 1e-12, refused: 1e-6 };
 
 /// Where an instance is and which body carries it.
 #[derive(Clone, Debug)]
@@ -209,23 +214,25 @@ impl Walk<'_> {
         });
     }
 
-    /// The instance's pose in its parent, in metres; its rotation must be proper.
-    fn x_parent_instance(&self, instance: &RawInstance) -> Result<Transform, ImportError> {
+    /// The instance's pose in its parent, in metres; its rotation must be proper (it is
+    /// snapped to the nearest rotation, with a warning beyond rounding).
+    fn x_parent_instance(&mut self, instance: &RawInstance) -> Result<Transform, ImportError> {
         let r = instance.r_parent_instance;
-        let error = (r.transpose() * r - Matrix3::identity()).abs().max();
-        if error > ROTATION_TOLERANCE || r.determinant() <= 0.0 {
-            let site = &instance.rotation_site;
+        let site = &instance.rotation_site;
+        let Some(Snapped { rotation, warning }) = snapped_rotation(&r, ROTATION_TOLERANCE, site) else {
             return Err(ImportError::Unsupported {
                 location: site.location.clone(),
                 element: site.element.clone(),
                 construct: format!(
-                    "a rotation matrix that is not a proper rotation (|RᵀR − I| = {error:.3e}, det R = {:.6})",
+                    "a rotation matrix that is not a proper rotation (|RᵀR − I| = {:.3e}, det R = {:.6})",
+                    orthonormality_error(&r),
                     r.determinant()
                 ),
                 expected: "nine numbers, row by row, of an orthonormal matrix with determinant +1".to_string(),
             });
-        }
-        Ok(Transform::new(r, instance.p_parent_instance * self.units.length_m))
+        };
+        self.graph.warnings.extend(warning);
+        Ok(Transform::new(rotation, instance.p_parent_instance * self.units.length_m))
     }
 
     /// The body of a part instance.

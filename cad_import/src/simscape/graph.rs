@@ -174,6 +174,57 @@ pub(crate) fn locate_mesh(written: &str, xml_file: &Path) -> Option<PathBuf> {
         .find(|p| p.is_file() && crate::urdf::paths::inside_model(p, xml_file, &[]))
 }
 
+/// How far from orthonormal a written orientation may be: what the exporter's rounding
+/// of its digits explains (silently snapped to the nearest rotation), and beyond which
+/// it is refused (snapped, with a warning, in between).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RotationTolerance {
+    /// \[1\] largest max |RᵀR − I| the exporter's rounding explains.
+    pub(crate) rounding: f64,
+    /// \[1\] largest max |RᵀR − I| accepted at all.
+    pub(crate) refused: f64,
+}
+
+/// A written orientation made a rotation, and the warning its snapping deserves.
+#[derive(Clone, Debug)]
+pub(crate) struct Snapped {
+    /// The nearest rotation.
+    pub(crate) rotation: nalgebra::Matrix3<f64>,
+    /// Set when the orientation was off orthonormal by more than the rounding.
+    pub(crate) warning: Option<Warning>,
+}
+
+/// \[1\] max |mᵀm − I| (NaN when `m` holds a NaN).
+pub(crate) fn orthonormality_error(m: &nalgebra::Matrix3<f64>) -> f64 {
+    let product = m.transpose() * m - nalgebra::Matrix3::identity();
+    product.iter().fold(0.0, |worst: f64, v| if v.is_nan() { f64::NAN } else { worst.max(v.abs()) })
+}
+
+/// The orientation `m` written at `site` snapped to the nearest rotation, if it is a
+/// proper rotation up to `tolerance.refused` (`None` otherwise: a mirror, a shear, NaN),
+/// with a located warning when it is off by more than `tolerance.rounding`.
+pub(crate) fn snapped_rotation(
+    m: &nalgebra::Matrix3<f64>,
+    tolerance: RotationTolerance,
+    site: &Site,
+) -> Option<Snapped> {
+    let error = orthonormality_error(m);
+    // NaN fails the comparison.
+    if !(error <= tolerance.refused) || m.determinant() <= 0.0 {
+        return None;
+    }
+    let rotation = nearest_rotation(m)?;
+    let warning = (error > tolerance.rounding).then(|| {
+        let message = format!(
+            "the orientation is off orthonormal by {error:.2e} (max |RᵀR − I|; the exporter's rounding explains {:.0e}); snapped to the nearest rotation, which moves its entries by up to {:.2e}",
+            tolerance.rounding,
+            (rotation - m).abs().max()
+        );
+        site.warning(crate::WarningKind::Units, message)
+    });
+    Some(Snapped { rotation, warning })
+}
+
 /// The rotation nearest to `m` (`U Vᵀ` of its singular value decomposition); `None`
 /// when that is a mirror or the decomposition fails (NaN).
 pub(crate) fn nearest_rotation(m: &nalgebra::Matrix3<f64>) -> Option<nalgebra::Matrix3<f64>> {

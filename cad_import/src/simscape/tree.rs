@@ -438,7 +438,9 @@ fn build_error(source: BuildError, graph: &Graph) -> ImportError {
     let site = match &source {
         BuildError::DuplicateLink { name } | BuildError::NegativeMass { link: name, .. } => body(name),
         BuildError::DuplicateJoint { name } | BuildError::UnknownLink { joint: name, .. } => joint(name),
-        BuildError::ZeroAxis { joint: name, .. } => joint(name),
+        BuildError::ZeroAxis { joint: name, .. }
+        | BuildError::BadJointValue { joint: name, .. }
+        | BuildError::InvertedLimits { joint: name, .. } => joint(name),
         BuildError::SeveralParents { link, .. } => body(link),
         BuildError::RootCount { roots } => roots.get(1).and_then(|name| body(name)),
         BuildError::Cycle { links } => links.first().and_then(|name| body(name)),

@@ -138,6 +138,7 @@ fn build_error(source: BuildError, raw: &RawRobot) -> ImportError {
         BuildError::RootCount { roots } => roots.get(1).and_then(|name| link(name)),
         BuildError::Cycle { links } => links.first().and_then(|name| link(name)),
         BuildError::NegativeMass { link: name, .. } => link(name),
+        BuildError::BadJointValue { joint: name, .. } | BuildError::InvertedLimits { joint: name, .. } => joint(name),
         // `what` names the link or joint in back-quotes.
         BuildError::NonFinite { what, .. } => raw
             .links

@@ -21,13 +21,23 @@ pub struct DcMotor {
 
 impl DcMotor {
     /// \[V\] the command saturated by the voltage limit.
+    ///
+    /// The limit must be positive and finite ([`DcMotor::validate`], which the model
+    /// builder and the simulator apply); a negative or NaN one would make the clamp panic.
     pub fn saturate_voltage(&self, v: f64) -> f64 {
-        self.voltage_limit.map_or(v, |l| v.clamp(-l, l))
+        self.voltage_limit.map_or(v, |l| {
+            debug_assert!(l > 0.0, "voltage limit {l} V: DcMotor::validate refuses it");
+            v.clamp(-l, l)
+        })
     }
 
-    /// \[A\] the current saturated by the current limit.
+    /// \[A\] the current saturated by the current limit (positive and finite, as for
+    /// [`DcMotor::saturate_voltage`]).
     pub fn saturate_current(&self, i: f64) -> f64 {
-        self.current_limit.map_or(i, |l| i.clamp(-l, l))
+        self.current_limit.map_or(i, |l| {
+            debug_assert!(l > 0.0, "current limit {l} A: DcMotor::validate refuses it");
+            i.clamp(-l, l)
+        })
     }
 
     /// \[A\] the steady current `(v − k_e ω_m) / R` at motor speed `omega_motor` [rad/s].

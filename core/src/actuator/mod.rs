@@ -9,9 +9,11 @@
 
 mod dc_motor;
 mod friction;
+mod validate;
 
 pub use dc_motor::DcMotor;
 pub use friction::{Coulomb, Stribeck};
+pub use validate::ActuatorError;
 
 /// Everything between the command and one joint. The default is an ideal actuator:
 /// ratio 1, no inertia, no friction, no motor (the command is the joint torque).

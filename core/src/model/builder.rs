@@ -142,6 +142,51 @@ pub enum BuildError {
         /// Its mass \[kg\].
         mass: f64,
     },
+    /// A joint's number makes no sense for the simulator: a limit that is not a
+    /// positive finite number, a negative or NaN friction, or an actuator parameter
+    /// (see [`crate::actuator::Actuator::validate`]).
+    #[error("joint `{joint}`: {quantity} is {value}{}{unit}, expected {expected}", if unit.is_empty() { "" } else { " " })]
+    BadJointValue {
+        /// The joint.
+        joint: String,
+        /// Which number (`the effort limit`).
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+        /// Its unit (`N m`), empty for a ratio.
+        unit: &'static str,
+        /// What it must be.
+        expected: &'static str,
+    },
+    /// Enforced position limits with `lower > upper`: no position satisfies them.
+    #[error(
+        "joint `{joint}` has enforced position limits with lower {lower} {unit} > upper {upper} {unit}; swap them, or keep them unenforced"
+    )]
+    InvertedLimits {
+        /// The joint.
+        joint: String,
+        /// Lower limit \[rad or m\].
+        lower: f64,
+        /// Upper limit \[rad or m\].
+        upper: f64,
+        /// `rad` or `m`.
+        unit: &'static str,
+    },
+}
+
+impl BuildError {
+    /// The joint the error names, if it names one (so that a reader can point at it).
+    pub fn joint(&self) -> Option<&str> {
+        match self {
+            BuildError::DuplicateJoint { name } => Some(name),
+            BuildError::UnknownLink { joint, .. }
+            | BuildError::ZeroAxis { joint, .. }
+            | BuildError::BadJointValue { joint, .. }
+            | BuildError::InvertedLimits { joint, .. } => Some(joint),
+            BuildError::SeveralParents { second, .. } => Some(second),
+            _ => None,
+        }
+    }
 }
 
 /// Collects links and joints in any order and builds a [`Model`]: checks the tree,
@@ -278,11 +323,7 @@ impl ModelBuilder {
             }
             JointType::Moving(kind) => kind,
         };
-        let body = model.parents.len();
-        model.parents.push(parent_body);
-        model.body_names.push(spec.child.clone());
-        model.inertias.push(SpatialInertia::zero());
-        model.joints.push(Joint {
+        let joint = Joint {
             name: spec.name.clone(),
             kind,
             axis: normalised_axis(spec)?,
@@ -292,7 +333,13 @@ impl ModelBuilder {
             velocity_limit: spec.velocity_limit,
             dynamics: spec.dynamics,
             actuator: spec.actuator,
-        });
+        };
+        validate_joint(&joint)?;
+        let body = model.parents.len();
+        model.parents.push(parent_body);
+        model.body_names.push(spec.child.clone());
+        model.inertias.push(SpatialInertia::zero());
+        model.joints.push(joint);
         model.frames.push(Frame {
             name: spec.name.clone(),
             kind: FrameKind::Joint,
@@ -332,6 +379,7 @@ impl ModelBuilder {
                 None => Ok(()),
             }
         };
+        finite("the gravity".into(), self.gravity.as_slice())?;
         for (name, inertia) in &self.links {
             finite(format!("the mass of link `{name}`"), &[inertia.mass])?;
             finite(format!("the centre of mass of link `{name}`"), inertia.first_moment.as_slice())?;
@@ -419,6 +467,53 @@ struct WalkItem {
     parent_frame: Option<usize>,
     /// Joint leading here (`None` for the root).
     via: Option<usize>,
+}
+
+/// Checks what the simulator relies on for one moving joint: effort and velocity
+/// limits positive and finite (clamps on ±limit), enforced position limits with
+/// `lower ≤ upper` (the stops clamp q into them), declared damping and friction
+/// finite and ≥ 0, and the actuator ([`crate::actuator::Actuator::validate`]).
+/// Position limits are finite already ([`ModelBuilder::build`] checks every number).
+pub(crate) fn validate_joint(joint: &Joint) -> Result<(), BuildError> {
+    let rotational = joint.kind.is_rotational();
+    let bad = |quantity, value, unit, expected| BuildError::BadJointValue {
+        joint: joint.name.clone(),
+        quantity,
+        value,
+        unit,
+        expected,
+    };
+    const LIMIT: &str = "a finite number > 0 (leave the limit out for none)";
+    const FRICTION: &str = "a finite number ≥ 0";
+    if let Some(effort) = joint.effort_limit.filter(|e| !(e.is_finite() && *e > 0.0)) {
+        return Err(bad("the effort limit", effort, if rotational { "N m" } else { "N" }, LIMIT));
+    }
+    if let Some(speed) = joint.velocity_limit.filter(|v| !(v.is_finite() && *v > 0.0)) {
+        return Err(bad("the velocity limit", speed, if rotational { "rad/s" } else { "m/s" }, LIMIT));
+    }
+    let damping = joint.dynamics.damping;
+    if !(damping.is_finite() && damping >= 0.0) {
+        return Err(bad("the damping", damping, if rotational { "N m s/rad" } else { "N s/m" }, FRICTION));
+    }
+    let friction = joint.dynamics.friction;
+    if !(friction.is_finite() && friction >= 0.0) {
+        return Err(bad("the friction", friction, if rotational { "N m" } else { "N" }, FRICTION));
+    }
+    if let Some(l) = joint.limits.filter(|l| l.enforced && l.lower > l.upper) {
+        let unit = if rotational { "rad" } else { "m" };
+        return Err(BuildError::InvertedLimits { joint: joint.name.clone(), lower: l.lower, upper: l.upper, unit });
+    }
+    joint.actuator.validate().map_err(|e| bad(e.quantity, e.value, e.unit, e.expected))
+}
+
+/// Checks a model made elsewhere than by [`ModelBuilder::build`] (a copy with other
+/// actuators or gravity) as the builder would: finite gravity and every joint
+/// ([`validate_joint`]).
+pub(crate) fn validate_model(model: &Model) -> Result<(), BuildError> {
+    if let Some(&value) = model.gravity.iter().find(|g| !g.is_finite()) {
+        return Err(BuildError::NonFinite { what: "the gravity".into(), value });
+    }
+    model.joints.iter().try_for_each(validate_joint)
 }
 
 fn normalised_axis(spec: &JointSpec) -> Result<Unit<Vector3<f64>>, BuildError> {
@@ -525,5 +620,58 @@ mod tests {
         let mut b = ModelBuilder::new("neg");
         b.add_link("base", SpatialInertia::from_mass_com_inertia(-1.0, Vector3::zeros(), Matrix3::zeros()));
         assert!(matches!(b.build().unwrap_err(), BuildError::NegativeMass { .. }));
+    }
+
+    /// The error of `two_links` with the joint `j` changed by `change`.
+    fn joint_error(change: impl Fn(&mut JointSpec)) -> String {
+        let mut b = two_links();
+        let mut j = joint("j", REV, "base", "arm");
+        change(&mut j);
+        b.add_joint(j);
+        b.build().map(|_| ()).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn numbers_the_simulator_cannot_use_are_refused_with_the_joint_and_the_value() {
+        assert_eq!(
+            joint_error(|j| j.effort_limit = Some(-1.0)),
+            "joint `j`: the effort limit is -1 N m, expected a finite number > 0 (leave the limit out for none)"
+        );
+        assert!(joint_error(|j| j.effort_limit = Some(f64::NAN)).starts_with("joint `j`: the effort limit is NaN N m"));
+        assert!(joint_error(|j| j.effort_limit = Some(0.0)).starts_with("joint `j`: the effort limit is 0 N m"));
+        assert!(joint_error(|j| j.effort_limit = Some(f64::INFINITY)).starts_with("joint `j`: the effort limit is inf"));
+        assert!(joint_error(|j| j.velocity_limit = Some(0.0)).starts_with("joint `j`: the velocity limit is 0 rad/s"));
+        assert_eq!(
+            joint_error(|j| j.dynamics.damping = -0.5),
+            "joint `j`: the damping is -0.5 N m s/rad, expected a finite number ≥ 0"
+        );
+        assert!(joint_error(|j| j.dynamics.friction = f64::NAN).starts_with("joint `j`: the friction is NaN N m"));
+        assert_eq!(
+            joint_error(|j| j.limits = Some(PositionLimits { lower: 0.5, upper: -0.5, enforced: true })),
+            "joint `j` has enforced position limits with lower 0.5 rad > upper -0.5 rad; swap them, or keep them unenforced"
+        );
+        assert_eq!(
+            joint_error(|j| j.actuator.rotor_inertia = -1.0),
+            "joint `j`: the rotor inertia is -1 kg m², expected a finite number ≥ 0"
+        );
+        assert_eq!(
+            joint_error(|j| j.axis = Vector3::new(f64::NAN, 0.0, 1.0)),
+            "joint `j` has axis [NaN, 0.0, 1.0], which cannot be normalised; give a non-zero axis"
+        );
+        // Kept for reference only, inverted limits build (the importers warn).
+        let mut b = two_links();
+        let mut j = joint("j", REV, "base", "arm");
+        j.limits = Some(PositionLimits { lower: 0.5, upper: -0.5, enforced: false });
+        b.add_joint(j);
+        assert!(b.build().is_ok());
+        // A fixed joint's numbers are not the simulator's business.
+        let mut b = two_links();
+        let mut j = joint("j", JointType::Fixed, "base", "arm");
+        j.effort_limit = Some(-1.0);
+        b.add_joint(j);
+        assert!(b.build().is_ok());
+        let mut b = two_links();
+        b.gravity(Vector3::new(0.0, f64::NAN, 0.0));
+        assert_eq!(b.build().unwrap_err().to_string(), "the gravity is NaN, expected a finite number");
     }
 }

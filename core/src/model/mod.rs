@@ -7,6 +7,7 @@ mod joint;
 mod model;
 
 pub use builder::{BuildError, JointSpec, JointType, ModelBuilder};
+pub(crate) use builder::validate_model;
 pub use frame::{Frame, FrameKind};
 pub use joint::{Joint, JointDynamics, JointKind, PositionLimits};
 pub use model::Model;

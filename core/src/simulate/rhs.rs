@@ -169,6 +169,9 @@ fn actuator_torques(inputs: &Inputs, s: &mut Scratch, x: &DVector<f64>, dx: &mut
     }
     for k in 0..n {
         if let Some(limit) = model.joints()[k].effort_limit {
+            // Effort limits are positive and finite (the builder's `validate_joint`,
+            // checked again by `Simulator::new`), so the clamp cannot panic.
+            debug_assert!(limit > 0.0 && limit.is_finite());
             s.tau[k] = s.tau[k].clamp(-limit, limit);
         }
         let electrical = matches!(inputs.commands[k], Command::Voltage(_));

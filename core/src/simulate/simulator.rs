@@ -8,7 +8,7 @@ use super::integrator::{Integrator, dopri};
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
-use crate::model::{JointKind, Model};
+use crate::model::{BuildError, JointKind, Model, validate_model};
 use crate::spatial::Force;
 
 /// Why the simulator refused a setting or stopped.
@@ -39,6 +39,33 @@ pub enum SimError {
         got: usize,
         /// The number of joints.
         expected: usize,
+    },
+    /// The model breaks an invariant the simulator relies on (a model changed after
+    /// [`crate::ModelBuilder::build`], for example by [`Model::with_actuators`]).
+    #[error("robot `{robot}` cannot be simulated: {source}")]
+    Model {
+        /// The model's name.
+        robot: String,
+        /// What is wrong, as the builder says it.
+        source: BuildError,
+    },
+    /// Dormand–Prince tolerances that are negative, NaN, or both zero (no step would
+    /// ever be accepted).
+    #[error("the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers ≥ 0, not both 0")]
+    BadTolerance {
+        /// The relative tolerance given.
+        rtol: f64,
+        /// The absolute tolerance given.
+        atol: f64,
+    },
+    /// A state to step from whose time or adaptive step size is not a finite number
+    /// (≥ 0 for the step size).
+    #[error("the state's {what} is {value}; expected a finite number{}", if *what == "time" { "" } else { " ≥ 0" })]
+    BadState {
+        /// `time` or `step size`.
+        what: &'static str,
+        /// The value.
+        value: f64,
     },
     /// The state became NaN or infinite.
     #[error("robot `{robot}`: {what} of joint `{joint}` is {value} at t = {time} s")]
@@ -126,6 +153,14 @@ impl Simulator {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(SimError::BadStep { dt });
         }
+        if let Integrator::DormandPrince { rtol, atol } = integrator {
+            let valid = |t: f64| t.is_finite() && t >= 0.0;
+            if !(valid(rtol) && valid(atol)) || rtol + atol == 0.0 {
+                return Err(SimError::BadTolerance { rtol, atol });
+            }
+        }
+        // The invariants every clamp, division and index below relies on.
+        validate_model(&model).map_err(|source| SimError::Model { robot: model.name().to_string(), source })?;
         let n = model.nv();
         let actuators = model
             .joints()
@@ -252,6 +287,9 @@ impl Simulator {
     /// frame's origin [N m], in the frame's own axes (it turns with the body), as the
     /// environment applies it *on* the robot (the opposite of the chapter's h_e).
     /// Wrenches on the same body add up.
+    ///
+    /// # Panics
+    /// When `frame` is not a frame index of the model (`model().frames()`).
     pub fn add_external_wrench(&mut self, frame: usize, wrench: Force) {
         let f = &self.config.model.frames()[frame];
         self.config.external[f.body] += f.x_body_frame.act_force(&wrench);
@@ -319,6 +357,12 @@ impl Simulator {
             if v.len() != n {
                 return Err(SimError::Size { what, got: v.len(), expected: n });
             }
+        }
+        if !state.time.is_finite() {
+            return Err(SimError::BadState { what: "time", value: state.time });
+        }
+        if !(state.step_size.is_finite() && state.step_size >= 0.0) {
+            return Err(SimError::BadState { what: "step size", value: state.step_size });
         }
         match self.integrator {
             Integrator::SemiImplicitEuler => self.fixed_step(state, self.dt, false),
@@ -543,12 +587,27 @@ impl Simulator {
     /// After a step: joints past a stop are put back on it; joints that hit a stop, or
     /// whose velocity crossed zero against Coulomb friction, are stopped by a plastic
     /// impulse that keeps locked joints at rest (kinetic energy can only go down).
+    /// The mechanical energy both change is booked as impact losses, so the ledger
+    /// balances.
     fn stops_and_sticking(&mut self, state: &mut SimState) {
-        for k in 0..self.config.model.nv() {
-            let joint = &self.config.model.joints()[k];
-            if let Some(l) = joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous) {
-                state.q[k] = state.q[k].clamp(l.lower, l.upper);
+        let model = &self.config.model;
+        let past = |k: usize, q: f64| {
+            let joint = &model.joints()[k];
+            joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
+        };
+        if (0..model.nv()).any(|k| past(k, state.q[k]).is_some()) {
+            let data = &mut self.work.scratch.data;
+            let before = crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q);
+            for k in 0..model.nv() {
+                if let Some(l) = past(k, state.q[k]) {
+                    // Enforced limits have lower ≤ upper, both finite (`validate_model`
+                    // in `Simulator::new`), so the clamp cannot panic.
+                    debug_assert!(l.lower <= l.upper, "joint `{}`: inverted enforced limits", model.joints()[k].name);
+                    state.q[k] = state.q[k].clamp(l.lower, l.upper);
+                }
             }
+            let after = crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q);
+            state.energy.impacts += before - after;
         }
         self.stop_joints(state);
     }

@@ -16,7 +16,9 @@ pub struct EnergyLedger {
     pub actuator_work: f64,
     /// \[J\] work of external wrenches on the robot.
     pub external_work: f64,
-    /// \[J\] kinetic energy removed by joint stops and by stopping joints that stick.
+    /// \[J\] mechanical energy removed by joint stops (putting a joint that passed its
+    /// stop during a step back on it, and the impulse that stops it) and by stopping
+    /// joints that stick.
     pub impacts: f64,
 }
 
