@@ -89,8 +89,26 @@ fn prismatic_rows_modified_convention_and_initial_state() {
     assert_eq!(d.initial_qd, DVector::from_vec(vec![1.0, -1.0]));
     let poses: Vec<&str> = d.poses.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(poses, ["out", "in"], "file order, not alphabetical");
-    // Massless joint-1 link: only its (absent) inertia; no warning for a zero tensor.
-    assert!(d.robot.report.warnings.is_empty(), "{:?}", d.robot.report.warnings);
+    // Both rows give a mass but no inertia: point masses, each warned at its row.
+    let warnings: Vec<String> = d.robot.report.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(
+        warnings,
+        [
+            "/nowhere/r.robot.toml:8:8: `dh[0]`: no `inertia`: the link is imported as a point mass of 1 kg at its centre of mass, with no rotational inertia about it",
+            "/nowhere/r.robot.toml:17:8: `dh[1]`: no `inertia`: the link is imported as a point mass of 2 kg at its centre of mass, with no rotational inertia about it",
+        ]
+    );
+    assert!(d.robot.report.warnings.iter().all(|w| w.kind == WarningKind::NoInertial));
+}
+
+#[test]
+fn a_massless_row_without_inertia_is_warned_massless() {
+    let d = parse("name = \"r\"\n[[dh]]\njoint = \"j\"\nkind = \"revolute\"\na = 1\nalpha = 0\nmass = 0\n");
+    let warnings: Vec<String> = d.robot.report.of_kind(WarningKind::NoInertial).map(|w| w.to_string()).collect();
+    assert_eq!(
+        warnings,
+        ["/nowhere/r.robot.toml:7:8: `dh[0]`: no `inertia` and mass 0 kg: the link is imported massless"]
+    );
 }
 
 #[test]
@@ -181,13 +199,14 @@ fn a_motor_whose_constants_disagree_is_kept_with_a_warning() {
          [actuators.j.dc_motor]\nresistance = 2.0\ntorque_constant = 0.1\nback_emf = 0.12\n",
     );
     assert!(d.robot.model.joints()[0].actuator.motor.is_some());
-    let warnings: Vec<String> = d.robot.report.warnings.iter().map(|w| w.to_string()).collect();
+    // Besides the point-mass row's `NoInertial`.
+    let warnings: Vec<String> = d.robot.report.of_kind(WarningKind::MotorConstants).map(|w| w.to_string()).collect();
     assert_eq!(
         warnings,
         ["/nowhere/r.robot.toml:11:12: `actuators.j.dc_motor`: torque_constant 0.1 N m/A ≠ back_emf 0.12 V s/rad: \
           such a motor creates or destroys energy (in SI units a real motor has k_t = k_e); both kept as given"]
     );
-    assert_eq!(d.robot.report.warnings[0].kind, WarningKind::MotorConstants);
+    assert_eq!(d.robot.report.warnings.len(), 2);
 }
 
 #[test]

@@ -477,3 +477,21 @@ fn several_primitives_become_a_chain() {
     let robot = parse(&spherical).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(robot.model.nv(), 3);
 }
+
+#[test]
+fn an_orientation_off_orthonormal_beyond_rounding_is_snapped_with_a_located_warning() {
+    // Four digits, off by 3.3e-5 (max |RᵀR − I|; six digits leave under 1e-6): kept,
+    // snapped to the nearest rotation, and warned at the <orientation>.
+    let rough = "<orientation>-0.32,0.9474,0,0,0,1,0.9474,0.32,0</orientation>";
+    let text = arm().replacen("<orientation>1,0,0,0,1,0,0,0,1</orientation>", rough, 1);
+    let robot = parse(&text).unwrap_or_else(|e| panic!("{e}"));
+    let warnings: Vec<String> = robot.report.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(robot.report.warnings[0].location.as_ref().map(|l| l.line), Some(line_of(&text, rough)));
+    assert!(warnings[0].contains("the orientation is off orthonormal by 3.32e-5"), "{warnings:?}");
+    // Six digits, as the exports write them: silent.
+    let rounded = "<orientation>-0.319989,0.947421,0,0,0,1,0.947421,0.319989,0</orientation>";
+    let text = arm().replacen("<orientation>1,0,0,0,1,0,0,0,1</orientation>", rounded, 1);
+    let robot = parse(&text).unwrap_or_else(|e| panic!("{e}"));
+    assert!(robot.report.warnings.is_empty(), "{:?}", robot.report.warnings);
+}

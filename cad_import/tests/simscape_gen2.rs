@@ -651,3 +651,26 @@ fn stl_meshes_use_the_parts_length_unit_and_the_instances_colour() {
     let note = robot.report.of_kind(WarningKind::Units).next().expect("a units note");
     assert!(note.message.contains("its STL is read in the assembly's length unit \"millimeter\""), "{note}");
 }
+
+#[test]
+fn a_rotation_off_orthonormal_beyond_rounding_is_snapped_with_a_located_warning() {
+    // The exports write full precision (the samples are off by 1.1e-15 at most): a
+    // rotation off by 6.7e-8 (max |RᵀR − I|) is kept, snapped and warned at its
+    // <Rotation> (line 6, the first instance's).
+    let rough = "0.99999998 0 0 0 1 0 0 0 0.99999995";
+    let instances = format!("{}\n{}", instance("g", true, rough, "0 0 0"), instance("m", false, IDENTITY, "0 0 0.1"));
+    let robot = parse(&file(UNITS, &instances, "", PART));
+    let warnings: Vec<String> = robot.report.warnings.iter().map(|w| w.to_string()).collect();
+    let rotation: Vec<&String> = warnings.iter().filter(|w| w.contains("off orthonormal")).collect();
+    assert_eq!(rotation.len(), 1, "{warnings:?}");
+    assert!(rotation[0].starts_with("/nowhere/m.xml:6:"), "{rotation:?}");
+    assert!(rotation[0].contains("the orientation is off orthonormal by 1.00e-7"), "{rotation:?}");
+    // Beyond 1e-6 it is refused.
+    let instances = format!(
+        "{}\n{}",
+        instance("g", true, "0.9999 0 0 0 1 0 0 0 1", "0 0 0"),
+        instance("m", false, IDENTITY, "0 0 0.1")
+    );
+    let error = parse_str(&file(UNITS, &instances, "", PART), Path::new("/nowhere/m.xml"), &SimscapeOptions::default());
+    assert!(error.is_err());
+}

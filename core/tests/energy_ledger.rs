@@ -28,8 +28,13 @@ fn the_whole_ledger_balances_the_stored_energy() {
     // a constant torque, a wrench on the tool: every line moves, and
     // Δ(K + P + ½ L i²) = electrical − resistive − friction + actuator + external − impacts.
     let motor = DcMotor::new(1.2, 2e-2, 0.05, 0.05).unwrap();
-    let shoulder =
-        Actuator { gear_ratio: 20.0, rotor_inertia: 3e-5, motor_viscous: 2e-5, motor: Some(motor), ..Actuator::default() };
+    let shoulder = Actuator {
+        gear_ratio: 20.0,
+        rotor_inertia: 3e-5,
+        motor_viscous: 2e-5,
+        motor: Some(motor),
+        ..Actuator::default()
+    };
     let elbow = Actuator { joint_coulomb: Coulomb::symmetric(0.3), joint_viscous: 0.02, ..Actuator::default() };
     let stops = PositionLimits { lower: -0.4, upper: 0.4, enforced: true };
     let model = planar_chain("ledger", &[(shoulder, None), (elbow, Some(stops)), (Actuator::default(), None)]);
@@ -70,7 +75,11 @@ fn impact_losses_are_the_kinetic_energy_the_stops_remove() {
             sim.step(&mut state).unwrap();
             let loss = state.energy.impacts - booked_before;
             let expected = k_before - sim.mechanical_energy(&state);
-            assert!((loss - expected).abs() < 1e-9 * k0, "t = {}: booked {loss:e} J, K fell {expected:e} J", state.time);
+            assert!(
+                (loss - expected).abs() < 1e-9 * k0,
+                "t = {}: booked {loss:e} J, K fell {expected:e} J",
+                state.time
+            );
             impacts += (loss > 1e-6 * k0) as usize;
         }
         // The shoulder keeps moving: the impulse stops the elbow only.
@@ -181,9 +190,17 @@ fn electrical_input_and_resistive_loss_are_the_integrals_of_v_i_and_r_i_squared(
     }
     let e = state.energy;
     assert!(e.electrical > 1.0, "{} J", e.electrical);
-    assert!((e.electrical - electrical).abs() < 1e-6 * e.electrical, "booked {} J, Σ v ∫ i dt = {electrical} J", e.electrical);
+    assert!(
+        (e.electrical - electrical).abs() < 1e-6 * e.electrical,
+        "booked {} J, Σ v ∫ i dt = {electrical} J",
+        e.electrical
+    );
     let resistive = trapezoid(&ri2, 1e-4);
-    assert!((e.resistive - resistive).abs() < 1e-6 * e.resistive, "booked {} J, ∫ R i² dt = {resistive} J", e.resistive);
+    assert!(
+        (e.resistive - resistive).abs() < 1e-6 * e.resistive,
+        "booked {} J, ∫ R i² dt = {resistive} J",
+        e.resistive
+    );
     let balance = e.electrical - e.resistive - trapezoid(&mechanical, 1e-4) - sim.magnetic_energy(&state);
     assert!(balance.abs() < 1e-6 * e.electrical, "electrical {} J: imbalance {balance:e} J", e.electrical);
 }

@@ -6,11 +6,11 @@ mod common;
 mod sim_common;
 
 use common::*;
-use sim_common::*;
 use lagrange::actuator::{Coulomb, DcMotor};
 use lagrange::simulate::*;
 use lagrange::*;
 use nalgebra::{DVector, Matrix3, Vector3};
+use sim_common::*;
 
 #[test]
 fn dc_motor_speed_follows_equation_5_13() {
@@ -293,13 +293,16 @@ fn the_simulator_refuses_what_it_cannot_simulate() {
     assert!(matches!(Simulator::new(broken, Integrator::Rk4, 1e-3), Err(SimError::Model { .. })));
     let nan_gravity = model.with_gravity(Vector3::new(0.0, 0.0, f64::NAN));
     assert!(matches!(Simulator::new(nan_gravity, Integrator::Rk4, 1e-3), Err(SimError::Model { .. })));
-    for (rtol, atol) in [(0.0, 0.0), (-1e-6, 1e-9), (f64::NAN, 1e-9), (1e-6, f64::INFINITY)] {
+    for (rtol, atol) in [(1e-6, 0.0), (-1e-6, 1e-9), (f64::NAN, 1e-9), (1e-6, f64::INFINITY)] {
         let err = Simulator::new(model.clone(), Integrator::DormandPrince { rtol, atol }, 1e-3).err().unwrap();
         assert_eq!(
             err.to_string(),
-            format!("the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers ≥ 0, not both 0")
+            format!(
+                "the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers, rtol ≥ 0 and atol > 0"
+            )
         );
     }
+    assert!(Simulator::new(model.clone(), Integrator::DormandPrince { rtol: 0.0, atol: 1e-9 }, 1e-3).is_ok());
     let mut sim = Simulator::new(model, Integrator::DormandPrince { rtol: 1e-6, atol: 1e-9 }, 1e-3).unwrap();
     let mut state = SimState::at_rest(DVector::zeros(1));
     state.time = f64::NAN;
@@ -330,8 +333,8 @@ fn sticky_stopped_motorised_arm() -> Model {
 /// The commands at step `i` of the resume test: the elbow's target flips beyond its
 /// stops every 0.3 s, the wrist's voltage every 0.5 s.
 fn scripted_commands(i: usize) -> [Command; 3] {
-    let target = if (i / 300) % 2 == 0 { 0.6 } else { -0.6 };
-    let volts = if (i / 500) % 2 == 0 { 4.0 } else { -4.0 };
+    let target = if (i / 300).is_multiple_of(2) { 0.6 } else { -0.6 };
+    let volts = if (i / 500).is_multiple_of(2) { 4.0 } else { -4.0 };
     [Command::Torque(0.0), Command::Position { q: target, qd: 0.0 }, Command::Voltage(volts)]
 }
 

@@ -59,7 +59,10 @@ fn link(doc: &Document, i: usize, row: &RawDhRow, report: &mut ImportReport) -> 
     };
     let mass = number(doc, &at("mass"), row.mass, "mass", "kg", Rule::NonNegative)?;
     let inertia = match &row.inertia {
-        None => Matrix3::zeros(),
+        None => {
+            warn_no_inertia(doc, &at("mass"), mass, report);
+            Matrix3::zeros()
+        }
         Some(t) => {
             let entries = [t.ixx, t.iyy, t.izz, t.ixy, t.ixz, t.iyz];
             for (key, value) in ["ixx", "iyy", "izz", "ixy", "ixz", "iyz"].into_iter().zip(entries) {
@@ -85,6 +88,25 @@ fn link(doc: &Document, i: usize, row: &RawDhRow, report: &mut ImportReport) -> 
         inertia,
         actuator: Actuator::default(),
     })
+}
+
+/// A row without `inertia`: its link is a point mass at its centre of mass (the
+/// Robotics Toolbox's default), with no rotational inertia, or massless. Reported at
+/// the row's `mass`.
+fn warn_no_inertia(doc: &Document, mass_path: &[Step], mass: f64, report: &mut ImportReport) {
+    let message = if mass == 0.0 {
+        "no `inertia` and mass 0 kg: the link is imported massless".to_string()
+    } else {
+        format!(
+            "no `inertia`: the link is imported as a point mass of {mass} kg at its centre of mass, with no rotational inertia about it"
+        )
+    };
+    report.warnings.push(Warning {
+        location: Some(doc.value_location(mass_path)),
+        element: format!("`{}`", dotted(&mass_path[..2])),
+        message,
+        kind: WarningKind::NoInertial,
+    });
 }
 
 /// Physically impossible tensors, as the URDF reader reports them.

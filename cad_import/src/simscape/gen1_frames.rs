@@ -9,8 +9,8 @@ use roxmltree::Node;
 use super::super::graph::{RotationTolerance, Snapped, snapped_rotation};
 use super::super::units::Quantity;
 use super::xml::{Doc, string};
-use crate::{ImportError, Warning};
 use crate::urdf::xml::{Site, child};
+use crate::{ImportError, Warning};
 
 /// How far from orthonormal an orientation may be. The exports round to six
 /// significant digits: the samples' orientations are off by up to 9.6e-7 (max
@@ -117,12 +117,12 @@ mod tests {
 
     #[test]
     fn orientations_off_by_more_than_rounding_are_snapped_with_a_warning() {
-        // Three digits: off by 1.6e-5.
-        let m = Matrix3::from_column_slice(&[-0.32, 0.947, 0.0, 0.0, 0.0, 1.0, 0.947, 0.32, 0.0]);
+        // Four digits: off by 3.3e-5.
+        let m = Matrix3::from_column_slice(&[-0.32, 0.9474, 0.0, 0.0, 0.0, 1.0, 0.9474, 0.32, 0.0]);
         let snapped = snapped_rotation(&m, TOLERANCE, &site()).expect("a rotation");
         let warning = snapped.warning.expect("a warning");
         assert_eq!(warning.location.map(|l| (l.line, l.column)), Some((3, 5)));
-        assert!(warning.message.starts_with("the orientation is off orthonormal by 1.6"), "{}", warning.message);
+        assert!(warning.message.starts_with("the orientation is off orthonormal by 3.32e-5"), "{}", warning.message);
     }
 
     #[test]

@@ -12,7 +12,8 @@ use nalgebra::{Matrix3, Vector3};
 use super::DataUnits;
 use super::raw::{RawDocument, RawInstance, RawPart, RawUnits};
 use crate::simscape::graph::{
-    Body, Graph, Joint, JointKind, Mesh, RotationTolerance, Snapped, locate_mesh, orthonormality_error, snapped_rotation,
+    Body, Graph, Joint, JointKind, Mesh, RotationTolerance, Snapped, locate_mesh, orthonormality_error,
+    snapped_rotation,
 };
 use crate::simscape::units::{Quantity, to_si};
 use crate::urdf::xml::Site;

@@ -209,8 +209,8 @@ pub(crate) fn snapped_rotation(
     site: &Site,
 ) -> Option<Snapped> {
     let error = orthonormality_error(m);
-    // NaN fails the comparison.
-    if !(error <= tolerance.refused) || m.determinant() <= 0.0 {
+    // NaN is refused too.
+    if error.is_nan() || error > tolerance.refused || m.determinant() <= 0.0 {
         return None;
     }
     let rotation = nearest_rotation(m)?;

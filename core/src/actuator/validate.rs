@@ -187,6 +187,8 @@ mod tests {
         assert!(motor.with_voltage_limit(-1.0).is_err());
         assert!(motor.with_current_limit(f64::NAN).is_err());
         let limited = DcMotor { current_limit: Some(-2.0), ..motor };
-        assert!(bad(Actuator { motor: Some(limited), ..Actuator::default() }).starts_with("the DC motor's current limit"));
+        assert!(
+            bad(Actuator { motor: Some(limited), ..Actuator::default() }).starts_with("the DC motor's current limit")
+        );
     }
 }

@@ -639,7 +639,9 @@ mod tests {
         );
         assert!(joint_error(|j| j.effort_limit = Some(f64::NAN)).starts_with("joint `j`: the effort limit is NaN N m"));
         assert!(joint_error(|j| j.effort_limit = Some(0.0)).starts_with("joint `j`: the effort limit is 0 N m"));
-        assert!(joint_error(|j| j.effort_limit = Some(f64::INFINITY)).starts_with("joint `j`: the effort limit is inf"));
+        assert!(
+            joint_error(|j| j.effort_limit = Some(f64::INFINITY)).starts_with("joint `j`: the effort limit is inf")
+        );
         assert!(joint_error(|j| j.velocity_limit = Some(0.0)).starts_with("joint `j`: the velocity limit is 0 rad/s"));
         assert_eq!(
             joint_error(|j| j.dynamics.damping = -0.5),

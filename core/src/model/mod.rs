@@ -6,8 +6,8 @@ mod joint;
 #[allow(clippy::module_inception)]
 mod model;
 
-pub use builder::{BuildError, JointSpec, JointType, ModelBuilder};
 pub(crate) use builder::validate_model;
+pub use builder::{BuildError, JointSpec, JointType, ModelBuilder};
 pub use frame::{Frame, FrameKind};
 pub use joint::{Joint, JointDynamics, JointKind, PositionLimits};
 pub use model::Model;

@@ -49,9 +49,12 @@ pub enum SimError {
         /// What is wrong, as the builder says it.
         source: BuildError,
     },
-    /// Dormand–Prince tolerances that are negative, NaN, or both zero (no step would
-    /// ever be accepted).
-    #[error("the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers ≥ 0, not both 0")]
+    /// Dormand–Prince tolerances that are not finite, a negative relative tolerance or
+    /// an absolute tolerance that is not positive (the error of a state entry at 0
+    /// would be divided by 0).
+    #[error(
+        "the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers, rtol ≥ 0 and atol > 0"
+    )]
     BadTolerance {
         /// The relative tolerance given.
         rtol: f64,
@@ -153,11 +156,10 @@ impl Simulator {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(SimError::BadStep { dt });
         }
-        if let Integrator::DormandPrince { rtol, atol } = integrator {
-            let valid = |t: f64| t.is_finite() && t >= 0.0;
-            if !(valid(rtol) && valid(atol)) || rtol + atol == 0.0 {
-                return Err(SimError::BadTolerance { rtol, atol });
-            }
+        if let Integrator::DormandPrince { rtol, atol } = integrator
+            && !(rtol.is_finite() && rtol >= 0.0 && atol.is_finite() && atol > 0.0)
+        {
+            return Err(SimError::BadTolerance { rtol, atol });
         }
         // The invariants every clamp, division and index below relies on.
         validate_model(&model).map_err(|source| SimError::Model { robot: model.name().to_string(), source })?;
@@ -593,11 +595,14 @@ impl Simulator {
         let model = &self.config.model;
         let past = |k: usize, q: f64| {
             let joint = &model.joints()[k];
-            joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
+            joint
+                .limits
+                .filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
         };
         if (0..model.nv()).any(|k| past(k, state.q[k]).is_some()) {
             let data = &mut self.work.scratch.data;
-            let before = crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q);
+            let before = crate::kinetic_energy(model, data, &state.q, &state.qd)
+                + crate::potential_energy(model, data, &state.q);
             for k in 0..model.nv() {
                 if let Some(l) = past(k, state.q[k]) {
                     // Enforced limits have lower ≤ upper, both finite (`validate_model`
@@ -606,7 +611,8 @@ impl Simulator {
                     state.q[k] = state.q[k].clamp(l.lower, l.upper);
                 }
             }
-            let after = crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q);
+            let after = crate::kinetic_energy(model, data, &state.q, &state.qd)
+                + crate::potential_energy(model, data, &state.q);
             state.energy.impacts += before - after;
         }
         self.stop_joints(state);
