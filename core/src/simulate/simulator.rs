@@ -620,7 +620,7 @@ impl Simulator {
 
     /// Zeroes the velocities of every joint that must stop (and keeps locked ones at
     /// zero) with one generalized impulse Δq̇ = M⁻¹ Eλ: Gauss–Seidel on λ. Allocates
-    /// only when a joint actually stops.
+    /// nothing.
     fn stop_joints(&mut self, state: &mut SimState) {
         let n = self.config.model.nv();
         let model = &self.config.model;
@@ -640,10 +640,9 @@ impl Simulator {
         if !any {
             return;
         }
+        let before = crate::kinetic_energy(model, &mut w.scratch.data, &state.q, &state.qd);
         crate::crba(model, &mut w.scratch.data, &state.q);
-        let m = &w.scratch.data.mass_matrix;
-        let before = 0.5 * state.qd.dot(&(m * &state.qd));
-        w.factor.copy_from(m);
+        w.factor.copy_from(&w.scratch.data.mass_matrix);
         inverse_columns(&mut w.factor, &w.members, &mut w.minv, &mut w.column);
         for _ in 0..100 {
             let mut largest = 0.0_f64;
@@ -666,8 +665,7 @@ impl Simulator {
                 *qd = 0.0;
             }
         }
-        let m = &w.scratch.data.mass_matrix;
-        let after = 0.5 * state.qd.dot(&(m * &state.qd));
+        let after = crate::kinetic_energy(model, &mut w.scratch.data, &state.q, &state.qd);
         state.energy.impacts += (before - after).max(0.0);
     }
 
