@@ -464,3 +464,25 @@ fn a_stop_hit_while_another_joint_sticks_removes_energy_and_keeps_it_stuck() {
         assert!(state.energy.impacts > 0.0, "the elbow hit its stops");
     }
 }
+
+#[test]
+fn a_very_stiff_motor_current_does_not_stall_dormand_prince() {
+    // L / R = 1e-12 s against a 1 ms step: integrated with the state, the current would
+    // take Dormand–Prince ~1e9 internal steps per step; it follows its exact update
+    // over each step, the algebraic current at the step's mean motor speed (1e-12).
+    let motor = DcMotor::new(1.2, 1.2e-12, 0.05, 0.05).unwrap();
+    let a = Actuator { gear_ratio: 20.0, rotor_inertia: 3e-5, motor: Some(motor), ..Actuator::default() };
+    let model = pendulum(0.8, 0.4, a, None);
+    let mut sim = Simulator::new(model, Integrator::DormandPrince { rtol: 1e-10, atol: 1e-12 }, 1e-3).unwrap();
+    sim.set_command(0, Command::Voltage(6.0)).unwrap();
+    let mut state = SimState::at_rest(DVector::zeros(1));
+    let started = std::time::Instant::now();
+    let mut previous = 0.0;
+    run(&mut sim, &mut state, 0.1, |_, s| {
+        let algebraic = (6.0 - 0.05 * 20.0 * 0.5 * (previous + s.qd[0])) / 1.2;
+        assert!((s.current[0] - algebraic).abs() < 1e-12 * algebraic.abs(), "t = {}", s.time);
+        previous = s.qd[0];
+    });
+    assert!(state.qd[0] > 1.0, "the motor turns the arm: {}", state.qd[0]);
+    assert!(started.elapsed().as_secs_f64() < 10.0, "{:?}", started.elapsed());
+}

@@ -8,8 +8,9 @@
 //!
 //! - **Motors**: torque, current or voltage commands; a DC motor's current is a state
 //!   when its inductance is positive (integrated with the mechanics by RK4 and
-//!   Dormand–Prince, or by the exact exponential update for semi-implicit Euler and
-//!   stiff RK4 steps), algebraic as in (5.13) otherwise. Effort limits saturate the
+//!   Dormand–Prince, or by the exact exponential update for semi-implicit Euler, RK4
+//!   steps with dt R / L > 1 and Dormand–Prince steps with dt R / L > 1e4),
+//!   algebraic as in (5.13) otherwise. Effort limits saturate the
 //!   joint torque.
 //! - **Friction that sticks**: a joint at rest with Coulomb friction is held while the
 //!   torque needed to hold it stays within its static band; when a slipping joint's

@@ -173,15 +173,23 @@ impl Simulator {
                 ..j.actuator
             })
             .collect::<Vec<_>>();
+        // Whether every motor's current can be integrated with the mechanics: its
+        // stiffness dt R / L is at most `largest`.
+        let stiffness_within = |largest: f64| {
+            actuators
+                .iter()
+                .filter_map(|a| a.motor)
+                .all(|m| m.inductance <= 0.0 || dt * m.resistance / m.inductance <= largest)
+        };
         let coupled_current = match integrator {
             Integrator::SemiImplicitEuler => false,
             // RK4 is stable for the current while dt R / L stays below ~2.8; beyond, the
             // exact exponential update is used.
-            Integrator::Rk4 => actuators
-                .iter()
-                .filter_map(|a| a.motor)
-                .all(|m| m.inductance <= 0.0 || dt * m.resistance / m.inductance <= 1.0),
-            Integrator::DormandPrince { .. } => true,
+            Integrator::Rk4 => stiffness_within(1.0),
+            // Dormand–Prince follows any stiffness with steps of about L / R, so a current
+            // settling in under 1e-4 of a step would take it 1e4 steps and more per step:
+            // beyond, the exact update too (the current is then all but algebraic).
+            Integrator::DormandPrince { .. } => stiffness_within(1e4),
         };
         let size = 3 * n + LEDGER;
         Ok(Self {
