@@ -293,6 +293,12 @@ fn the_simulator_refuses_what_it_cannot_simulate() {
     assert!(matches!(Simulator::new(broken, Integrator::Rk4, 1e-3), Err(SimError::Model { .. })));
     let nan_gravity = model.with_gravity(Vector3::new(0.0, 0.0, f64::NAN));
     assert!(matches!(Simulator::new(nan_gravity, Integrator::Rk4, 1e-3), Err(SimError::Model { .. })));
+    let two = planar_chain("two", &[(Actuator::default(), None); 2]);
+    let negative = two.with_carried_motor(1, -50.0, Vector3::zeros());
+    assert_eq!(
+        Simulator::new(negative, Integrator::Rk4, 1e-3).err().unwrap().to_string(),
+        "robot `two` cannot be simulated: link `link1` has mass -48 kg, expected a mass ≥ 0"
+    );
     for (rtol, atol) in [(1e-6, 0.0), (-1e-6, 1e-9), (f64::NAN, 1e-9), (1e-6, f64::INFINITY)] {
         let err = Simulator::new(model.clone(), Integrator::DormandPrince { rtol, atol }, 1e-3).err().unwrap();
         assert_eq!(

@@ -373,20 +373,9 @@ impl ModelBuilder {
     }
 
     fn check_numbers(&self) -> Result<(), BuildError> {
-        let finite = |what: String, values: &[f64]| -> Result<(), BuildError> {
-            match values.iter().find(|v| !v.is_finite()) {
-                Some(&value) => Err(BuildError::NonFinite { what, value }),
-                None => Ok(()),
-            }
-        };
         finite("the gravity".into(), self.gravity.as_slice())?;
         for (name, inertia) in &self.links {
-            finite(format!("the mass of link `{name}`"), &[inertia.mass])?;
-            finite(format!("the centre of mass of link `{name}`"), inertia.first_moment.as_slice())?;
-            finite(format!("the inertia of link `{name}`"), inertia.inertia_origin.as_slice())?;
-            if inertia.mass < 0.0 {
-                return Err(BuildError::NegativeMass { link: name.clone(), mass: inertia.mass });
-            }
+            check_inertia(name, inertia)?;
         }
         for spec in &self.joints {
             let x = &spec.x_parent_joint;
@@ -507,13 +496,33 @@ pub(crate) fn validate_joint(joint: &Joint) -> Result<(), BuildError> {
 }
 
 /// Checks a model made elsewhere than by [`ModelBuilder::build`] (a copy with other
-/// actuators or gravity) as the builder would: finite gravity and every joint
-/// ([`validate_joint`]).
+/// actuators, gravity or a carried motor's mass) as the builder would: finite gravity,
+/// finite inertias with masses ≥ 0, and every joint ([`validate_joint`]).
 pub(crate) fn validate_model(model: &Model) -> Result<(), BuildError> {
-    if let Some(&value) = model.gravity.iter().find(|g| !g.is_finite()) {
-        return Err(BuildError::NonFinite { what: "the gravity".into(), value });
+    finite("the gravity".into(), model.gravity.as_slice())?;
+    for (name, inertia) in model.body_names.iter().zip(&model.inertias) {
+        check_inertia(name, inertia)?;
     }
     model.joints.iter().try_for_each(validate_joint)
+}
+
+/// `Err(NonFinite)` naming `what` if one of `values` is NaN or infinite.
+fn finite(what: String, values: &[f64]) -> Result<(), BuildError> {
+    match values.iter().find(|v| !v.is_finite()) {
+        Some(&value) => Err(BuildError::NonFinite { what, value }),
+        None => Ok(()),
+    }
+}
+
+/// A link's (or a body's, named by its link) inertia: finite, with a mass ≥ 0.
+fn check_inertia(link: &str, inertia: &SpatialInertia) -> Result<(), BuildError> {
+    finite(format!("the mass of link `{link}`"), &[inertia.mass])?;
+    finite(format!("the centre of mass of link `{link}`"), inertia.first_moment.as_slice())?;
+    finite(format!("the inertia of link `{link}`"), inertia.inertia_origin.as_slice())?;
+    if inertia.mass < 0.0 {
+        return Err(BuildError::NegativeMass { link: link.to_string(), mass: inertia.mass });
+    }
+    Ok(())
 }
 
 fn normalised_axis(spec: &JointSpec) -> Result<Unit<Vector3<f64>>, BuildError> {
