@@ -315,6 +315,10 @@ impl Simulator {
     /// Evaluates the equations of motion at `state` without stepping, so that
     /// [`Self::applied_torque`], [`Self::friction_torque`], [`Self::acceleration`] and
     /// [`Self::motor_current`] describe that state (for output and inspection).
+    ///
+    /// # Panics
+    /// When `state`'s vectors do not have one entry per joint ([`Self::step`] returns
+    /// an error for that instead).
     pub fn evaluate(&mut self, state: &SimState) {
         self.select_modes(state);
         self.load(state);
@@ -344,6 +348,9 @@ impl Simulator {
     }
 
     /// \[J\] K + P of `state` (rotor kinetic energy included).
+    ///
+    /// # Panics
+    /// When `state`'s vectors do not have one entry per joint.
     pub fn mechanical_energy(&mut self, state: &SimState) -> f64 {
         let data = &mut self.work.scratch.data;
         crate::kinetic_energy(&self.config.model, data, &state.q, &state.qd)
