@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every fuzz target (fuzz_targets/*.rs, as `cargo fuzz list` names them: the readers of
-# lagrange_cad, and urdf_simulate, the simulator on every URDF that imports) for a while.
+# lagrange_cad, and urdf_simulate and robot_toml_simulate, the simulator on every URDF and
+# robot.toml that imports) for a while.
 #
 #   fuzz/run.sh [SECONDS_PER_TARGET]        (default 60)
 #

@@ -1,9 +1,10 @@
 //! The fuzz corpora (`fuzz/corpus/TARGET/`: the seeds and the inputs the fuzz
 //! targets crashed on once) replayed through the reader each target fuzzes, as
 //! the targets call it (`fuzz/fuzz_targets/TARGET.rs`), so the fixed inputs stay
-//! fixed without cargo-fuzz. An `Err` is fine; a panic is not. The `urdf_simulate`
-//! corpus also goes through the simulation its target runs on every imported model
-//! (`fuzz/common/simulate_imported.rs`, included here as it is there).
+//! fixed without cargo-fuzz. An `Err` is fine; a panic is not. The `urdf_simulate` and
+//! `robot_toml_simulate` corpora also go through the simulation their targets run on
+//! every imported model (`fuzz/common/simulate_imported.rs`, included here as it is
+//! there).
 
 use std::panic::{self, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
@@ -27,7 +28,7 @@ fn fake_file(target: &str) -> PathBuf {
         "urdf" | "urdf_simulate" => "robot.urdf",
         "xacro" => "robot.urdf.xacro",
         "simscape" => "robot.xml",
-        "robot_toml" => "robot.robot.toml",
+        "robot_toml" | "robot_toml_simulate" => "robot.robot.toml",
         other => panic!("fuzz/corpus/{other}: no fuzz target of that name"),
     };
     std::env::temp_dir().join("lagrange-fuzz-no-files").join(name)
@@ -45,6 +46,12 @@ fn read(target: &str, text: &str) -> bool {
                 return true;
             }
         }
+        "robot_toml_simulate" => {
+            if let Ok(description) = robot_toml::parse_str(text, &file, &UrdfOptions::default()) {
+                simulate_imported::simulate_imported(&description.robot.model);
+                return true;
+            }
+        }
         "simscape" => drop(simscape::parse_str(text, &file, &SimscapeOptions::default())),
         _ => drop(robot_toml::parse_str(text, &file, &UrdfOptions::default())),
     }
@@ -56,7 +63,7 @@ fn every_corpus_input_reads_without_a_panic() {
     let mut targets: Vec<PathBuf> =
         std::fs::read_dir(corpus_root()).expect("fuzz/corpus").map(|e| e.expect("entry").path()).collect();
     targets.sort();
-    assert!(targets.len() >= 5, "fuzz/corpus has {} targets", targets.len());
+    assert!(targets.len() >= 6, "fuzz/corpus has {} targets", targets.len());
     let mut panicked = Vec::new();
     let mut count = 0;
     let mut simulations = 0;
@@ -78,7 +85,7 @@ fn every_corpus_input_reads_without_a_panic() {
         }
     }
     assert!(count > 0, "no input replayed");
-    // The samples and seeds of `urdf_simulate` import, so the simulation is replayed too.
-    assert!(simulations >= 3, "only {simulations} imported models were simulated");
+    // The samples and seeds of the simulating targets import: the simulation is replayed too.
+    assert!(simulations >= 6, "only {simulations} imported models were simulated");
     assert!(panicked.is_empty(), "the readers panicked on {panicked:#?}");
 }

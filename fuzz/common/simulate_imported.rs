@@ -1,13 +1,13 @@
 //! The simulation every imported model must survive, shared by the `urdf_simulate`
-//! fuzz target and the corpus replay of `cad_import/tests/fuzz_corpus.rs` (both
-//! include this file with `#[path]`).
+//! and `robot_toml_simulate` fuzz targets and the corpus replay of
+//! `cad_import/tests/fuzz_corpus.rs` (all include this file with `#[path]`).
 //!
 //! A model the importer accepts must be accepted by [`Simulator::new`] (the builder
 //! and the simulator check the same invariants), and a few dozen steps of every
-//! integrator, under zero torque and under position and velocity commands (PD and
-//! computed torque), with joints started on their stops and moving, and with an
-//! external wrench, must end in `Ok` or a [`lagrange::simulate::SimError`], never a
-//! panic.
+//! integrator, under zero torque, under position and velocity commands (PD and
+//! computed torque), under voltage and current commands on the joints with a DC motor,
+//! with joints started on their stops and moving, and with an external wrench, must
+//! end in `Ok` or a [`lagrange::simulate::SimError`], never a panic.
 
 use lagrange::simulate::{Command, Controller, Gains, Integrator, SimState, Simulator};
 use lagrange::{Force, Model};
@@ -36,6 +36,17 @@ pub fn simulate_imported(model: &Model) {
                 sim.set_command(k, command).expect("a joint index");
             }
             run(&mut sim, model, None);
+        }
+        if model.joints().iter().any(|j| j.actuator.motor.is_some()) {
+            for drive in [Command::Voltage(12.0), Command::Current(-3.0)] {
+                let mut sim = new();
+                for (k, joint) in model.joints().iter().enumerate() {
+                    if joint.actuator.motor.is_some() {
+                        sim.set_command(k, drive).expect("a joint with a motor");
+                    }
+                }
+                run(&mut sim, model, None);
+            }
         }
         if let Some(frame) = model.frames().len().checked_sub(1) {
             let wrench = Force::new(Vector3::new(0.0, 0.3, 1.0), Vector3::new(2.0, -1.0, 0.5));
