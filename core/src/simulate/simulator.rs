@@ -8,7 +8,7 @@ use super::integrator::{Integrator, dopri};
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
-use crate::model::{JointKind, Model};
+use crate::model::{BuildError, JointKind, Model, validate_model};
 use crate::spatial::Force;
 
 /// Why the simulator refused a setting or stopped.
@@ -39,6 +39,36 @@ pub enum SimError {
         got: usize,
         /// The number of joints.
         expected: usize,
+    },
+    /// The model breaks an invariant the simulator relies on (a model changed after
+    /// [`crate::ModelBuilder::build`], for example by [`Model::with_actuators`]).
+    #[error("robot `{robot}` cannot be simulated: {source}")]
+    Model {
+        /// The model's name.
+        robot: String,
+        /// What is wrong, as the builder says it.
+        source: BuildError,
+    },
+    /// Dormand–Prince tolerances that are not finite, a negative relative tolerance or
+    /// an absolute tolerance that is not positive (the error of a state entry at 0
+    /// would be divided by 0).
+    #[error(
+        "the Dormand–Prince tolerances are rtol {rtol}, atol {atol}; expected finite numbers, rtol ≥ 0 and atol > 0"
+    )]
+    BadTolerance {
+        /// The relative tolerance given.
+        rtol: f64,
+        /// The absolute tolerance given.
+        atol: f64,
+    },
+    /// A state to step from whose time or adaptive step size is not a finite number
+    /// (≥ 0 for the step size).
+    #[error("the state's {what} is {value}; expected a finite number{}", if *what == "time" { "" } else { " ≥ 0" })]
+    BadState {
+        /// `time` or `step size`.
+        what: &'static str,
+        /// The value.
+        value: f64,
     },
     /// The state became NaN or infinite.
     #[error("robot `{robot}`: {what} of joint `{joint}` is {value} at t = {time} s")]
@@ -126,6 +156,13 @@ impl Simulator {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(SimError::BadStep { dt });
         }
+        if let Integrator::DormandPrince { rtol, atol } = integrator
+            && !(rtol.is_finite() && rtol >= 0.0 && atol.is_finite() && atol > 0.0)
+        {
+            return Err(SimError::BadTolerance { rtol, atol });
+        }
+        // The invariants every clamp, division and index below relies on.
+        validate_model(&model).map_err(|source| SimError::Model { robot: model.name().to_string(), source })?;
         let n = model.nv();
         let actuators = model
             .joints()
@@ -136,15 +173,23 @@ impl Simulator {
                 ..j.actuator
             })
             .collect::<Vec<_>>();
+        // Whether every motor's current can be integrated with the mechanics: its
+        // stiffness dt R / L is at most `largest`.
+        let stiffness_within = |largest: f64| {
+            actuators
+                .iter()
+                .filter_map(|a| a.motor)
+                .all(|m| m.inductance <= 0.0 || dt * m.resistance / m.inductance <= largest)
+        };
         let coupled_current = match integrator {
             Integrator::SemiImplicitEuler => false,
             // RK4 is stable for the current while dt R / L stays below ~2.8; beyond, the
             // exact exponential update is used.
-            Integrator::Rk4 => actuators
-                .iter()
-                .filter_map(|a| a.motor)
-                .all(|m| m.inductance <= 0.0 || dt * m.resistance / m.inductance <= 1.0),
-            Integrator::DormandPrince { .. } => true,
+            Integrator::Rk4 => stiffness_within(1.0),
+            // Dormand–Prince follows any stiffness with steps of about L / R, so a current
+            // settling in under 1e-4 of a step would take it 1e4 steps and more per step:
+            // beyond, the exact update too (the current is then all but algebraic).
+            Integrator::DormandPrince { .. } => stiffness_within(1e4),
         };
         let size = 3 * n + LEDGER;
         Ok(Self {
@@ -252,6 +297,9 @@ impl Simulator {
     /// frame's origin [N m], in the frame's own axes (it turns with the body), as the
     /// environment applies it *on* the robot (the opposite of the chapter's h_e).
     /// Wrenches on the same body add up.
+    ///
+    /// # Panics
+    /// When `frame` is not a frame index of the model (`model().frames()`).
     pub fn add_external_wrench(&mut self, frame: usize, wrench: Force) {
         let f = &self.config.model.frames()[frame];
         self.config.external[f.body] += f.x_body_frame.act_force(&wrench);
@@ -267,6 +315,10 @@ impl Simulator {
     /// Evaluates the equations of motion at `state` without stepping, so that
     /// [`Self::applied_torque`], [`Self::friction_torque`], [`Self::acceleration`] and
     /// [`Self::motor_current`] describe that state (for output and inspection).
+    ///
+    /// # Panics
+    /// When `state`'s vectors do not have one entry per joint ([`Self::step`] returns
+    /// an error for that instead).
     pub fn evaluate(&mut self, state: &SimState) {
         self.select_modes(state);
         self.load(state);
@@ -296,6 +348,9 @@ impl Simulator {
     }
 
     /// \[J\] K + P of `state` (rotor kinetic energy included).
+    ///
+    /// # Panics
+    /// When `state`'s vectors do not have one entry per joint.
     pub fn mechanical_energy(&mut self, state: &SimState) -> f64 {
         let data = &mut self.work.scratch.data;
         crate::kinetic_energy(&self.config.model, data, &state.q, &state.qd)
@@ -319,6 +374,12 @@ impl Simulator {
             if v.len() != n {
                 return Err(SimError::Size { what, got: v.len(), expected: n });
             }
+        }
+        if !state.time.is_finite() {
+            return Err(SimError::BadState { what: "time", value: state.time });
+        }
+        if !(state.step_size.is_finite() && state.step_size >= 0.0) {
+            return Err(SimError::BadState { what: "step size", value: state.step_size });
         }
         match self.integrator {
             Integrator::SemiImplicitEuler => self.fixed_step(state, self.dt, false),
@@ -543,19 +604,38 @@ impl Simulator {
     /// After a step: joints past a stop are put back on it; joints that hit a stop, or
     /// whose velocity crossed zero against Coulomb friction, are stopped by a plastic
     /// impulse that keeps locked joints at rest (kinetic energy can only go down).
+    /// The mechanical energy both change is booked as impact losses, so the ledger
+    /// balances.
     fn stops_and_sticking(&mut self, state: &mut SimState) {
-        for k in 0..self.config.model.nv() {
-            let joint = &self.config.model.joints()[k];
-            if let Some(l) = joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous) {
-                state.q[k] = state.q[k].clamp(l.lower, l.upper);
+        let model = &self.config.model;
+        let past = |k: usize, q: f64| {
+            let joint = &model.joints()[k];
+            joint
+                .limits
+                .filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
+        };
+        if (0..model.nv()).any(|k| past(k, state.q[k]).is_some()) {
+            let data = &mut self.work.scratch.data;
+            let before = crate::kinetic_energy(model, data, &state.q, &state.qd)
+                + crate::potential_energy(model, data, &state.q);
+            for k in 0..model.nv() {
+                if let Some(l) = past(k, state.q[k]) {
+                    // Enforced limits have lower ≤ upper, both finite (`validate_model`
+                    // in `Simulator::new`), so the clamp cannot panic.
+                    debug_assert!(l.lower <= l.upper, "joint `{}`: inverted enforced limits", model.joints()[k].name);
+                    state.q[k] = state.q[k].clamp(l.lower, l.upper);
+                }
             }
+            let after = crate::kinetic_energy(model, data, &state.q, &state.qd)
+                + crate::potential_energy(model, data, &state.q);
+            state.energy.impacts += before - after;
         }
         self.stop_joints(state);
     }
 
     /// Zeroes the velocities of every joint that must stop (and keeps locked ones at
     /// zero) with one generalized impulse Δq̇ = M⁻¹ Eλ: Gauss–Seidel on λ. Allocates
-    /// only when a joint actually stops.
+    /// nothing.
     fn stop_joints(&mut self, state: &mut SimState) {
         let n = self.config.model.nv();
         let model = &self.config.model;
@@ -575,10 +655,9 @@ impl Simulator {
         if !any {
             return;
         }
+        let before = crate::kinetic_energy(model, &mut w.scratch.data, &state.q, &state.qd);
         crate::crba(model, &mut w.scratch.data, &state.q);
-        let m = &w.scratch.data.mass_matrix;
-        let before = 0.5 * state.qd.dot(&(m * &state.qd));
-        w.factor.copy_from(m);
+        w.factor.copy_from(&w.scratch.data.mass_matrix);
         inverse_columns(&mut w.factor, &w.members, &mut w.minv, &mut w.column);
         for _ in 0..100 {
             let mut largest = 0.0_f64;
@@ -601,8 +680,7 @@ impl Simulator {
                 *qd = 0.0;
             }
         }
-        let m = &w.scratch.data.mass_matrix;
-        let after = 0.5 * state.qd.dot(&(m * &state.qd));
+        let after = crate::kinetic_energy(model, &mut w.scratch.data, &state.q, &state.qd);
         state.energy.impacts += (before - after).max(0.0);
     }
 
