@@ -54,6 +54,7 @@ pub mod mesh;
 mod model_folder;
 mod package;
 mod read_xml;
+mod reader_tail;
 pub mod report;
 mod robot;
 pub mod robot_toml;

@@ -1,14 +1,13 @@
 //! `[[dh]]` rows → [`lagrange::dh::dh_model`].
 
 use lagrange::dh::{DhConvention, DhLink, dh_model};
-use lagrange::inertia::physical_defects;
 use lagrange::{Actuator, BuildError, JointKind, Model};
 use nalgebra::{Matrix3, Vector3};
 
 use super::checks::{Rule, bad_value, number, numbers};
 use super::document::{Document, Step, dotted};
 use super::raw::{RawConvention, RawDhRow, RawKind};
-use crate::{ImportError, ImportReport, Warning, WarningKind};
+use crate::{ImportError, ImportReport, Warning, WarningKind, reader_tail};
 
 /// The model of the `[[dh]]` rows (base to tip), actuators ideal.
 pub(crate) fn model(
@@ -109,43 +108,27 @@ fn warn_no_inertia(doc: &Document, mass_path: &[Step], mass: f64, report: &mut I
     });
 }
 
-/// Physically impossible tensors, as the URDF reader reports them.
+/// Physically impossible tensors, as every reader reports them
+/// ([`reader_tail::inertia_defects`]); a zero tensor is a point mass (the Robotics
+/// Toolbox's default), not a defect.
 fn warn_inertia_defects(doc: &Document, path: &[Step], mass: f64, inertia: &Matrix3<f64>, report: &mut ImportReport) {
-    let warning = |message: String| Warning {
-        location: Some(doc.value_location(path)),
-        element: format!("`{}`", dotted(path)),
-        message,
-        kind: WarningKind::InertiaDefect,
-    };
-    if mass == 0.0 {
-        if inertia.iter().any(|&v| v != 0.0) {
-            let message = "the mass is 0 kg but the inertia tensor is not zero; both kept as given".to_string();
-            report.warnings.push(warning(message));
-        }
+    if mass != 0.0 && inertia.iter().all(|&v| v == 0.0) {
         return;
     }
-    // A zero tensor is a point mass (the Robotics Toolbox's default), not a defect.
-    if inertia.iter().all(|&v| v == 0.0) {
-        return;
-    }
-    for defect in physical_defects(inertia) {
-        report.warnings.push(warning(format!("impossible inertia: {defect}")));
+    for message in reader_tail::inertia_defects(mass, inertia) {
+        report.warnings.push(Warning {
+            location: Some(doc.value_location(path)),
+            element: format!("`{}`", dotted(path)),
+            message,
+            kind: WarningKind::InertiaDefect,
+        });
     }
 }
 
-/// The builder's complaint, at the row it names (the first row if none).
+/// The builder's complaint, at the row whose joint it names (the first row if none).
 fn build_error(doc: &Document, rows: &[RawDhRow], source: BuildError) -> ImportError {
-    let row = match &source {
-        BuildError::DuplicateJoint { name } => rows.iter().enumerate().filter(|(_, r)| &r.joint == name).nth(1),
-        BuildError::ZeroAxis { joint, .. }
-        | BuildError::BadJointValue { joint, .. }
-        | BuildError::InvertedLimits { joint, .. } => rows.iter().enumerate().find(|(_, r)| &r.joint == joint),
-        BuildError::NonFinite { what, .. } => {
-            rows.iter().enumerate().find(|(_, r)| what.contains(&format!("`{}`", r.joint)))
-        }
-        _ => None,
-    };
-    let i = row.map_or(0, |(i, _)| i);
+    let joints = rows.iter().enumerate().map(|(i, r)| (r.joint.as_str(), i));
+    let i = reader_tail::locate(&source, std::iter::empty(), joints).unwrap_or(0);
     let path = [Step::Key("dh"), Step::Index(i)];
     ImportError::Build {
         location: doc.value_location(&path),

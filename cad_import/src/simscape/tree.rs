@@ -8,7 +8,6 @@
 
 use std::collections::{HashSet, VecDeque};
 
-use lagrange::inertia::physical_defects;
 use lagrange::{BuildError, JointKind as ModelJointKind, JointSpec, JointType, Model, ModelBuilder, PositionLimits};
 use lagrange::{SpatialInertia, Transform};
 use nalgebra::Vector3;
@@ -16,7 +15,7 @@ use nalgebra::Vector3;
 use super::SimscapeOptions;
 use super::graph::{Body, Graph, JointKind, Limits, orthonormalised};
 use crate::urdf::xml::Site;
-use crate::{Geometry, ImportError, ImportReport, LinkGeometry, Material, Robot, Warning, WarningKind};
+use crate::{Geometry, ImportError, ImportReport, LinkGeometry, Material, Robot, Warning, WarningKind, reader_tail};
 
 /// Turns `graph` into a robot. Errors: two bodies or two joints with one name, a
 /// negative mass, a graph without bodies.
@@ -299,34 +298,19 @@ fn joint_spec(graph: &Graph, edge: &Edge, x_world_link: &[Transform], warnings: 
     spec
 }
 
-/// Limits kept, and enforced only when `lower < upper`.
+/// Limits kept, and enforced only when `lower < upper` ([`reader_tail::position_limits`]).
 fn position_limits(limits: &Limits, kind: ModelJointKind, site: &Site, warnings: &mut Vec<Warning>) -> PositionLimits {
-    let unit = if kind.is_rotational() { "rad" } else { "m" };
-    let Limits { lower, upper } = *limits;
-    if lower == upper {
-        let message =
-            format!("lower = upper = {lower} {unit} would lock the joint; the limits are kept but not enforced");
-        warnings.push(site.warning(WarningKind::ZeroWidthLimits, message));
-    } else if lower > upper {
-        let message = format!("lower {lower} {unit} > upper {upper} {unit}; the limits are kept but not enforced");
-        warnings.push(site.warning(WarningKind::InvertedLimits, message));
+    let (limits, warning) = reader_tail::position_limits(limits.lower, limits.upper, kind.is_rotational());
+    if let Some((kind, message)) = warning {
+        warnings.push(site.warning(kind, message));
     }
-    PositionLimits { lower, upper, enforced: lower < upper }
+    limits
 }
 
 /// The body's spatial inertia in its link frame, with its defects warned about.
 fn body_inertia(body: &Body, x_link_body: &Transform, warnings: &mut Vec<Warning>) -> SpatialInertia {
-    let zero_tensor = body.inertia_com_body.iter().all(|&v| v == 0.0);
-    let site = &body.inertia_site;
-    if body.mass == 0.0 {
-        if !zero_tensor {
-            let message = "the mass is 0 kg but the inertia tensor is not zero; both kept as given";
-            warnings.push(site.warning(WarningKind::InertiaDefect, message));
-        }
-    } else {
-        for defect in physical_defects(&body.inertia_com_body) {
-            warnings.push(site.warning(WarningKind::InertiaDefect, format!("impossible inertia: {defect}")));
-        }
+    for message in reader_tail::inertia_defects(body.mass, &body.inertia_com_body) {
+        warnings.push(body.inertia_site.warning(WarningKind::InertiaDefect, message));
     }
     let r = x_link_body.rotation;
     let inertia_link = r * body.inertia_com_body * r.transpose();
@@ -336,20 +320,12 @@ fn body_inertia(body: &Body, x_link_body: &Transform, warnings: &mut Vec<Warning
 /// Moved bodies (a body plus the bodies welded to it) without mass; the massless
 /// bodies a reader inserted inside one joint are not warned about.
 fn warn_massless_bodies(model: &Model, graph: &Graph, warnings: &mut Vec<Warning>) {
-    for index in 1..model.n_bodies() {
-        if model.inertia(index).mass != 0.0 {
-            continue;
-        }
-        let name = model.body_name(index);
+    for (name, joint) in reader_tail::massless_moving_bodies(model) {
         let Some(body) = graph.bodies.iter().find(|b| b.name == name) else { continue };
-        if body.is_synthetic {
-            continue;
+        if !body.is_synthetic {
+            let message = reader_tail::massless_message("body", name, joint);
+            warnings.push(body.site.warning(WarningKind::MasslessMovingLink, message));
         }
-        let joint = &model.joint(index).name;
-        let message = format!(
-            "massless moving body: joint `{joint}` moves body `{name}`, which (with the bodies welded to it) has zero mass"
-        );
-        warnings.push(body.site.warning(WarningKind::MasslessMovingLink, message));
     }
 }
 
@@ -433,25 +409,8 @@ fn check_masses(graph: &Graph) -> Result<(), ImportError> {
 
 /// The builder's error, located at the body or joint it names (the model if none).
 fn build_error(source: BuildError, graph: &Graph) -> ImportError {
-    let body = |name: &str| graph.bodies.iter().find(|b| b.name == name).map(|b| &b.site);
-    let joint = |name: &str| graph.joints.iter().find(|j| j.name == name).map(|j| &j.site);
-    let site = match &source {
-        BuildError::DuplicateLink { name } | BuildError::NegativeMass { link: name, .. } => body(name),
-        BuildError::DuplicateJoint { name } | BuildError::UnknownLink { joint: name, .. } => joint(name),
-        BuildError::ZeroAxis { joint: name, .. }
-        | BuildError::BadJointValue { joint: name, .. }
-        | BuildError::InvertedLimits { joint: name, .. } => joint(name),
-        BuildError::SeveralParents { link, .. } => body(link),
-        BuildError::RootCount { roots } => roots.get(1).and_then(|name| body(name)),
-        BuildError::Cycle { links } => links.first().and_then(|name| body(name)),
-        BuildError::NonFinite { what, .. } => graph
-            .bodies
-            .iter()
-            .map(|b| (&b.name, &b.site))
-            .chain(graph.joints.iter().map(|j| (&j.name, &j.site)))
-            .find(|(name, _)| what.contains(&format!("`{name}`")))
-            .map(|(_, site)| site),
-    };
-    let site = site.unwrap_or(&graph.site);
+    let bodies = graph.bodies.iter().map(|b| (b.name.as_str(), &b.site));
+    let joints = graph.joints.iter().map(|j| (j.name.as_str(), &j.site));
+    let site = reader_tail::locate(&source, bodies, joints).unwrap_or(&graph.site);
     ImportError::Build { location: site.location.clone(), element: site.element.clone(), source: Box::new(source) }
 }

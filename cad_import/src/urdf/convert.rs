@@ -1,13 +1,12 @@
 //! The validated model: raw links and joints → [`lagrange::Model`], with the
 //! physical warnings (inertia defects, massless moving bodies, odd limits, mimic).
 
-use lagrange::inertia::physical_defects;
 use lagrange::{BuildError, JointKind, JointSpec, JointType, Model, ModelBuilder, PositionLimits, SpatialInertia};
 use nalgebra::Vector3;
 
 use super::raw::{RawInertial, RawJoint, RawLimit, RawLink, RawRobot};
 use super::xml::Site;
-use crate::{ImportError, ImportReport, WarningKind};
+use crate::{ImportError, ImportReport, WarningKind, reader_tail};
 
 /// Builds the model of a robot whose tree [`super::validate::check_tree`] accepted.
 /// Joints are added in document order, so siblings keep that order.
@@ -40,21 +39,10 @@ fn link_inertia(link: &RawLink, report: &mut ImportReport) -> SpatialInertia {
     SpatialInertia::from_mass_com_inertia(inertial.mass, inertial.origin.translation, inertia_link)
 }
 
-/// Physically impossible tensors. A zero tensor with zero mass is a massless link
-/// (no defect); a non-zero tensor with zero mass is one.
+/// Physically impossible tensors ([`reader_tail::inertia_defects`]).
 fn warn_inertia_defects(inertial: &RawInertial, report: &mut ImportReport) {
-    let zero_tensor = inertial.inertia.iter().all(|&v| v == 0.0);
-    let site = &inertial.site;
-    if inertial.mass == 0.0 {
-        if !zero_tensor {
-            let message = "the mass is 0 kg but the inertia tensor is not zero; both kept as given";
-            report.warnings.push(site.warning(WarningKind::InertiaDefect, message));
-        }
-        return;
-    }
-    for defect in physical_defects(&inertial.inertia) {
-        let message = format!("impossible inertia: {defect}");
-        report.warnings.push(site.warning(WarningKind::InertiaDefect, message));
+    for message in reader_tail::inertia_defects(inertial.mass, &inertial.inertia) {
+        report.warnings.push(inertial.site.warning(WarningKind::InertiaDefect, message));
     }
 }
 
@@ -95,59 +83,27 @@ fn position_limits(kind: JointKind, limit: &RawLimit, report: &mut ImportReport)
         }
         return None;
     }
-    let unit = if kind.is_rotational() { "rad" } else { "m" };
-    let lower = limit.lower.unwrap_or(0.0);
-    let upper = limit.upper.unwrap_or(0.0);
-    if lower == upper {
-        let message =
-            format!("lower = upper = {lower} {unit} would lock the joint; the limits are kept but not enforced");
-        report.warnings.push(limit.site.warning(WarningKind::ZeroWidthLimits, message));
-    } else if lower > upper {
-        let message = format!("lower {lower} {unit} > upper {upper} {unit}; the limits are kept but not enforced");
-        report.warnings.push(limit.site.warning(WarningKind::InvertedLimits, message));
+    let (limits, warning) =
+        reader_tail::position_limits(limit.lower.unwrap_or(0.0), limit.upper.unwrap_or(0.0), kind.is_rotational());
+    if let Some((kind, message)) = warning {
+        report.warnings.push(limit.site.warning(kind, message));
     }
-    Some(PositionLimits { lower, upper, enforced: lower < upper })
+    Some(limits)
 }
 
 /// Bodies (a moved link plus the links welded to it) without mass.
 fn warn_massless_bodies(model: &Model, raw: &RawRobot, report: &mut ImportReport) {
-    for body in 1..model.n_bodies() {
-        if model.inertia(body).mass != 0.0 {
-            continue;
-        }
-        let link = model.body_name(body);
-        let joint = &model.joint(body).name;
+    for (link, joint) in reader_tail::massless_moving_bodies(model) {
         let site = raw.links.iter().find(|l| l.name == link).map_or(&raw.site, |l| &l.site);
-        let message = format!(
-            "massless moving link: joint `{joint}` moves link `{link}`, which (with the links welded to it) has zero mass"
-        );
+        let message = reader_tail::massless_message("link", link, joint);
         report.warnings.push(site.warning(WarningKind::MasslessMovingLink, message));
     }
 }
 
-/// The builder's error, located at the element its names point to (the robot if
-/// none does).
+/// The builder's error, located at the link or joint it names (the robot if none).
 fn build_error(source: BuildError, raw: &RawRobot) -> ImportError {
-    let link = |name: &str| raw.links.iter().find(|l| l.name == name).map(|l| &l.site);
-    let joint = |name: &str| raw.joints.iter().find(|j| j.name == name).map(|j| &j.site);
-    let site: Option<&Site> = match &source {
-        BuildError::DuplicateLink { name } => raw.links.iter().filter(|l| &l.name == name).nth(1).map(|l| &l.site),
-        BuildError::DuplicateJoint { name } => raw.joints.iter().filter(|j| &j.name == name).nth(1).map(|j| &j.site),
-        BuildError::UnknownLink { joint: name, .. } | BuildError::ZeroAxis { joint: name, .. } => joint(name),
-        BuildError::SeveralParents { second, .. } => joint(second),
-        BuildError::RootCount { roots } => roots.get(1).and_then(|name| link(name)),
-        BuildError::Cycle { links } => links.first().and_then(|name| link(name)),
-        BuildError::NegativeMass { link: name, .. } => link(name),
-        BuildError::BadJointValue { joint: name, .. } | BuildError::InvertedLimits { joint: name, .. } => joint(name),
-        // `what` names the link or joint in back-quotes.
-        BuildError::NonFinite { what, .. } => raw
-            .links
-            .iter()
-            .map(|l| (&l.name, &l.site))
-            .chain(raw.joints.iter().map(|j| (&j.name, &j.site)))
-            .find(|(name, _)| what.contains(&format!("`{name}`")))
-            .map(|(_, site)| site),
-    };
-    let site = site.unwrap_or(&raw.site);
+    let links = raw.links.iter().map(|l| (l.name.as_str(), &l.site));
+    let joints = raw.joints.iter().map(|j| (j.name.as_str(), &j.site));
+    let site: &Site = reader_tail::locate(&source, links, joints).unwrap_or(&raw.site);
     ImportError::Build { location: site.location.clone(), element: site.element.clone(), source: Box::new(source) }
 }

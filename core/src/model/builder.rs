@@ -175,6 +175,18 @@ pub enum BuildError {
 }
 
 impl BuildError {
+    /// The link the error names, if it names one and no joint (so that a reader can
+    /// point at it): the duplicate, the second root, the first link of a loop, the link
+    /// with a negative mass.
+    pub fn link(&self) -> Option<&str> {
+        match self {
+            BuildError::DuplicateLink { name } | BuildError::NegativeMass { link: name, .. } => Some(name),
+            BuildError::RootCount { roots } => roots.get(1).map(String::as_str),
+            BuildError::Cycle { links } => links.first().map(String::as_str),
+            _ => None,
+        }
+    }
+
     /// The joint the error names, if it names one (so that a reader can point at it).
     pub fn joint(&self) -> Option<&str> {
         match self {

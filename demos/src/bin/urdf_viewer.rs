@@ -147,7 +147,6 @@ fn main() -> AppExit {
     let gravity = asset.model().gravity();
     let mut weightless = asset.clone();
     weightless.description.robot.model = asset.model().with_gravity(Vector3::zeros());
-    weightless.robot.model = weightless.model.clone();
     let initial = targets(&asset.description.initial_q);
     let wave = cli.wave.then(|| waving(asset.model(), &asset.description.initial_q));
     let mut assets = app.world_mut().resource_mut::<Assets<RobotAsset>>();

@@ -72,7 +72,7 @@ fn robot_toml_starts_at_its_initial_state() {
 #[test]
 fn load_file_reads_any_path() {
     let asset = RobotAsset::load_file(&assets().join("rr_arm.robot.toml")).unwrap();
-    assert_eq!(asset.name, "rr_arm");
+    assert_eq!(asset.name(), "rr_arm");
     assert_eq!(asset.pose("hanging").map(|q| q.len()), Some(2));
     let missing = RobotAsset::load_file(&assets().join("nope.urdf")).unwrap_err();
     assert!(missing.to_string().contains("nope.urdf"), "{missing}");
