@@ -65,9 +65,9 @@ pub mod write;
 pub mod xacro;
 pub mod xml_document;
 
+pub use description::{Description, GeometryRole, MeshReference};
 pub use error::{ImportError, Location};
 pub use geometry::{Geometry, LinkGeometry};
-pub use description::{Description, GeometryRole, MeshReference};
 pub use load::{load, parse_str};
 pub use material::Material;
 pub use report::{ImportReport, Warning, WarningKind};

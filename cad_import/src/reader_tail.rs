@@ -73,7 +73,9 @@ pub(crate) fn massless_moving_bodies(model: &Model) -> impl Iterator<Item = (&st
 
 /// The message of a massless moving body, a `noun` (`link`, `body`) moved by `joint`.
 pub(crate) fn massless_message(noun: &str, body: &str, joint: &str) -> String {
-    format!("massless moving {noun}: joint `{joint}` moves {noun} `{body}`, which (with the {noun}s welded to it) has zero mass")
+    format!(
+        "massless moving {noun}: joint `{joint}` moves {noun} `{body}`, which (with the {noun}s welded to it) has zero mass"
+    )
 }
 
 /// Position limits `lower`, `upper` [rad when `rotational`, else m] as the model keeps
@@ -85,7 +87,8 @@ pub(crate) fn position_limits(
 ) -> (PositionLimits, Option<(WarningKind, String)>) {
     let unit = if rotational { "rad" } else { "m" };
     let warning = if lower == upper {
-        let message = format!("lower = upper = {lower} {unit} would lock the joint; the limits are kept but not enforced");
+        let message =
+            format!("lower = upper = {lower} {unit} would lock the joint; the limits are kept but not enforced");
         Some((WarningKind::ZeroWidthLimits, message))
     } else if lower > upper {
         let message = format!("lower {lower} {unit} > upper {upper} {unit}; the limits are kept but not enforced");
@@ -117,13 +120,20 @@ mod tests {
 
     #[test]
     fn limits_are_enforced_only_when_they_leave_room() {
-        assert_eq!(position_limits(-1.0, 1.0, true), (PositionLimits { lower: -1.0, upper: 1.0, enforced: true }, None));
+        assert_eq!(
+            position_limits(-1.0, 1.0, true),
+            (PositionLimits { lower: -1.0, upper: 1.0, enforced: true }, None)
+        );
         let (limits, warning) = position_limits(0.5, 0.5, false);
         assert!(!limits.enforced);
         assert_eq!(warning.map(|w| w.0), Some(WarningKind::ZeroWidthLimits));
         let (limits, warning) = position_limits(1.0, -1.0, true);
         assert!(!limits.enforced);
-        assert!(warning.is_some_and(|(kind, text)| kind == WarningKind::InvertedLimits && text.contains("1 rad > upper -1 rad")));
+        assert!(
+            warning.is_some_and(
+                |(kind, text)| kind == WarningKind::InvertedLimits && text.contains("1 rad > upper -1 rad")
+            )
+        );
     }
 
     #[test]

@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use lagrange::{Data, crba, gravity_vector};
-use lagrange_cad::WarningKind;
 use lagrange_cad::Description;
+use lagrange_cad::WarningKind;
 use lagrange_cad::robot_toml;
 use lagrange_cad::urdf::UrdfOptions;
 use nalgebra::{DVector, Vector3};

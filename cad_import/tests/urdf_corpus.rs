@@ -677,12 +677,12 @@ fn the_table_covers_every_corpus_file_and_each_import_gives_its_row() {
         "manifest.tsv is out of date: run tools/collect.py"
     );
     for (file, expected) in TABLE {
-        if let (Opens { dof, missing_meshes, .. }, Some(&(moving, meshes))) = (expected, counts.get(*file)) {
-            if (*dof, *missing_meshes) != (moving, meshes) {
-                problems.push(format!(
-                    "{file}: the row says {dof} dof and {missing_meshes} missing meshes; the XML has {moving} moving joints and {meshes} meshes"
-                ));
-            }
+        if let (Opens { dof, missing_meshes, .. }, Some(&(moving, meshes))) = (expected, counts.get(*file))
+            && (*dof, *missing_meshes) != (moving, meshes)
+        {
+            problems.push(format!(
+                "{file}: the row says {dof} dof and {missing_meshes} missing meshes; the XML has {moving} moving joints and {meshes} meshes"
+            ));
         }
     }
     for (file, expected) in TABLE.iter().filter(|(f, _)| files.contains(*f)) {

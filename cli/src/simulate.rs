@@ -10,9 +10,9 @@ use nalgebra::DVector;
 
 use crate::command_spec::CommandSchedule;
 use crate::friction_args::FrictionArgs;
+use crate::plot;
 use crate::source::{self, LoadArgs};
 use crate::trajectory::Trajectory;
-use crate::plot;
 
 /// The integrators on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]

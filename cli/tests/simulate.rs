@@ -137,12 +137,18 @@ fn bad_arguments_get_clear_errors() {
 
 #[test]
 fn a_description_without_moving_joints_is_inspected_but_has_nothing_to_simulate() {
-    let file = root().join("cad_import/tests/data/urdf_corpus/example-robot-data/robots/hector_description/robots/quadrotor_base.urdf");
+    let file = root().join(
+        "cad_import/tests/data/urdf_corpus/example-robot-data/robots/hector_description/robots/quadrotor_base.urdf",
+    );
     let file = file.to_str().unwrap();
     let inspect = lagrange(&["inspect", file], None);
     assert_eq!(inspect.status.code(), Some(0), "{}", text(&inspect.stderr));
     assert!(text(&inspect.stdout).contains("0 moving joints"), "{}", text(&inspect.stdout));
     let simulate = lagrange(&["simulate", file], None);
     assert_eq!(simulate.status.code(), Some(1));
-    assert!(text(&simulate.stderr).contains("has no moving joint: there is nothing to move"), "{}", text(&simulate.stderr));
+    assert!(
+        text(&simulate.stderr).contains("has no moving joint: there is nothing to move"),
+        "{}",
+        text(&simulate.stderr)
+    );
 }

@@ -81,7 +81,9 @@ impl RobotAsset {
                 let link = &description.robot.visuals[index].link;
                 match bytes.and_then(|bytes| mesh::parse(&bytes, &path, scale).map_err(|e| e.to_string())) {
                     Ok(parts) => meshes[index] = parts,
-                    Err(e) => warn!("link `{link}`: cannot read the mesh {}: {e}; the visual is left out", path.display()),
+                    Err(e) => {
+                        warn!("link `{link}`: cannot read the mesh {}: {e}; the visual is left out", path.display())
+                    }
                 }
             }
             meshes

@@ -87,8 +87,8 @@ pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, R
 #[cfg(feature = "render")]
 pub use gizmos::LagrangeGizmos;
 pub use guard::RobotDiverged;
-pub use spawn::RobotSpawnFailed;
 pub use loader::{RobotAssetLoader, RobotLoadError};
 pub use plugin::{LagrangePlugin, LagrangeSettings};
 pub use sets::LagrangeSystems;
 pub use simulation::RobotSimulation;
+pub use spawn::RobotSpawnFailed;

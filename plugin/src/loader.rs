@@ -73,7 +73,9 @@ impl AssetLoader for RobotAssetLoader {
         let mut bytes = Vec::new();
         let limit = DEFAULT_MAX_FILE_SIZE;
         let mut limited = AsyncReadExt::take(&mut *reader, limit + 1);
-        AsyncReadExt::read_to_end(&mut limited, &mut bytes).await.map_err(|source| RobotLoadError::Io { path: path.clone(), source })?;
+        AsyncReadExt::read_to_end(&mut limited, &mut bytes)
+            .await
+            .map_err(|source| RobotLoadError::Io { path: path.clone(), source })?;
         if bytes.len() as u64 > limit {
             return Err(ImportError::TooLarge { path, size: bytes.len() as u64, limit }.into());
         }

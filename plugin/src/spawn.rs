@@ -80,8 +80,9 @@ pub(crate) fn resolve_builtins(
                 Some(asset) => known.entry(name.clone()).or_insert(assets.add(asset)).clone(),
                 None => {
                     let names = lagrange::robots::names().join(", ");
-                    let message =
-                        format!("BuiltinRobot(\"{name}\") on {entity}: no such built-in robot; expected one of {names}");
+                    let message = format!(
+                        "BuiltinRobot(\"{name}\") on {entity}: no such built-in robot; expected one of {names}"
+                    );
                     spawn_failed(&mut commands, &mut failed, entity, None, message);
                     continue;
                 }
@@ -99,8 +100,7 @@ pub(crate) fn spawn_robots(
     robots: Query<(Entity, &Robot, Option<&JointState>), Unspawned>,
     assets: Res<Assets<RobotAsset>>,
     server: Res<AssetServer>,
-    settings: Res<LagrangeSettings>,
-    time: Res<Time<Fixed>>,
+    (settings, time): (Res<LagrangeSettings>, Res<Time<Fixed>>),
     mut failed: MessageWriter<RobotSpawnFailed>,
     #[cfg(feature = "render")] mut visuals: VisualAssets,
 ) {

@@ -107,7 +107,8 @@ fn prepare(
         };
         let body = frame.body;
         let transform = to_bevy(&frame.x_body_frame.compose(&visual.origin));
-        let declared = visual.material.as_deref().and_then(|m| asset.description.robot.material(m)).and_then(|m| m.color);
+        let declared =
+            visual.material.as_deref().and_then(|m| asset.description.robot.material(m)).and_then(|m| m.color);
         let declared = declared.map(|c| c.map(|x| x as f32));
         let mut shape = |mesh: Mesh, transform: Transform, color: [f32; 4]| Prepared {
             body,

@@ -62,8 +62,8 @@ use nalgebra::Vector3;
 
 use self::document::{Document, Step};
 use self::raw::RawDescription;
-use crate::urdf::UrdfOptions;
 use crate::format::Format;
+use crate::urdf::UrdfOptions;
 use crate::{Description, ImportError, ImportReport, Robot};
 
 /// Reads the robot.toml file at `path`. A URDF `source` is read with `options`

@@ -74,8 +74,7 @@ pub fn cases() -> Vec<Case> {
     let ur5 = lagrange_test_support::repo_file("assets/ur5/ur5_robot.urdf");
     cases.push(urdf_case("assets/ur5/ur5_robot.urdf".into(), &ur5).expect("the bundled UR5 imports"));
     let files = lagrange_test_support::sample_files("urdf_", &[".urdf", ".xacro"]);
-    let samples: Vec<Case> =
-        files.iter().filter_map(|f| urdf_case(lagrange_test_support::sample_name(f), f)).collect();
+    let samples: Vec<Case> = files.iter().filter_map(|f| urdf_case(lagrange_test_support::sample_name(f), f)).collect();
     assert!(samples.len() >= 2, "the CAD samples that import: {}", samples.len());
     cases.extend(samples);
     cases
