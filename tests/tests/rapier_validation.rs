@@ -18,9 +18,9 @@ use lagrange_rapier::compare::{Validation, step_label, validate};
 #[test]
 fn every_model_passes_the_full_validation() {
     if cfg!(debug_assertions) {
-        eprintln!(
-            "\n*** SKIPPED: the full rapier validation runs in release builds only (minutes in debug).\n\
-             *** Run: cargo test --release -p lagrange_tests --test rapier_validation -- --nocapture\n"
+        lagrange_test_support::skip(
+            "the full rapier validation runs in release builds only (minutes in debug); run: \
+             cargo test --release -p lagrange_tests --test rapier_validation -- --nocapture",
         );
         return;
     }

@@ -95,12 +95,21 @@ pub fn sample_name(path: &Path) -> String {
         .unwrap_or_else(|| path.display().to_string())
 }
 
-/// Says loudly on stderr that `what` is not tested on this machine, and why.
+/// Says loudly on stderr that `what` is not tested on this machine, and why: the CAD
+/// samples that are not kept are absent.
 pub fn skipped(what: &str) {
-    eprintln!(
-        "SKIPPED: {what}: not in the repository (its licence does not allow a copy) and no sample \
-         collection at ${SAMPLES_VARIABLE} or ../shared/cad_samples"
-    );
+    skip(&format!(
+        "{what}: not in the repository (its licence does not allow a copy) and no sample collection at \
+         ${SAMPLES_VARIABLE} or ../shared/cad_samples"
+    ));
+}
+
+/// Writes `SKIPPED: {why}` to the process's stderr itself, past the test harness's
+/// capture (which swallows `eprintln!` of a passing test), so that a skip is seen in
+/// every `cargo test` run.
+pub fn skip(why: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "SKIPPED: {why}");
 }
 
 fn files_below(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) {
