@@ -17,7 +17,8 @@ pub const SAMPLES_VARIABLE: &str = "LAGRANGE_CAD_SAMPLES";
 
 /// The workspace's root folder (the checkout).
 pub fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    std::fs::canonicalize(&root).unwrap_or(root)
 }
 
 /// `relative` below the workspace root, which must exist (it is part of the repository).
@@ -110,6 +111,13 @@ pub fn skipped(what: &str) {
 pub fn skip(why: &str) {
     use std::io::Write;
     let _ = writeln!(std::io::stderr(), "SKIPPED: {why}");
+}
+
+/// Writes `EXPECTED FAILURE: {what}` to the process's stderr past the harness's
+/// capture (as [`skip`] does): a case that fails on purpose is named in every run.
+pub fn expected_failure(what: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "EXPECTED FAILURE: {what}");
 }
 
 fn files_below(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) {

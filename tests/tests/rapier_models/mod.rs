@@ -51,7 +51,7 @@ fn urdf_case(name: String, path: &Path) -> Option<Case> {
         }
         Err(e) => {
             assert!(EXPECTED_IMPORT_FAILURES.contains(&name.as_str()), "{name} does not import: {e}");
-            eprintln!("expected failure: {name} is refused: {e}");
+            lagrange_test_support::expected_failure(&format!("{name} is refused: {e}"));
             None
         }
     }
