@@ -6,8 +6,8 @@ use bevy::asset::Asset;
 use bevy::log::warn;
 use bevy::reflect::TypePath;
 use lagrange::Model;
-use lagrange_cad::Description;
 use lagrange_cad::urdf::UrdfOptions;
+use lagrange_cad::{Description, GeometryRole, MeshReference};
 use nalgebra::DVector;
 
 use crate::RobotLoadError;
@@ -30,9 +30,8 @@ pub struct RobotAsset {
     pub meshes: Vec<Vec<TriangleMesh>>,
 }
 
-/// One visual's mesh file as its reader gave it: the visual's index, the file and its
-/// bytes or why they could not be read.
-pub(crate) type MeshFile = (usize, std::path::PathBuf, Result<Vec<u8>, String>);
+/// A mesh file's bytes as a reader gave them, or why it could not read them.
+pub(crate) type MeshBytes = Result<Vec<u8>, String>;
 
 impl RobotAsset {
     /// The built-in robot `name` ([`lagrange::robots::names`]) at its default pose, or
@@ -44,17 +43,8 @@ impl RobotAsset {
     /// `description` with its visual meshes read from disk (any path the import
     /// resolved). Import warnings are not logged here (see [`RobotAsset::load_file`]).
     pub fn new(description: Description) -> Self {
-        let files = if cfg!(feature = "render") {
-            visual_mesh_paths(&description)
-                .map(|(index, path)| {
-                    let bytes = std::fs::read(&path).map_err(|e| e.to_string());
-                    (index, path, bytes)
-                })
-                .collect()
-        } else {
-            Vec::new()
-        };
-        Self::with_mesh_files(description, files)
+        let bytes = visual_meshes(&description).map(|m| std::fs::read(m.path).map_err(|e| e.to_string())).collect();
+        Self::with_mesh_bytes(description, bytes)
     }
 
     /// Reads a robot description file in any format Lagrange reads (URDF, xacro,
@@ -67,29 +57,28 @@ impl RobotAsset {
         Ok(Self::new(description))
     }
 
-    /// `description` with the visual mesh files a reader gave (parsed here; a file that
-    /// could not be read or parsed is logged and left out).
-    pub(crate) fn with_mesh_files(description: Description, files: Vec<MeshFile>) -> Self {
+    /// `description` with the bytes a reader gave for each of its
+    /// [`visual_meshes`], in that order (parsed here; a file that could not be read or
+    /// parsed is logged and left out).
+    pub(crate) fn with_mesh_bytes(description: Description, bytes: Vec<MeshBytes>) -> Self {
         #[cfg(feature = "render")]
         let meshes = {
             let mut meshes = vec![Vec::new(); description.robot.visuals.len()];
-            for (index, path, bytes) in files {
-                let scale = match &description.robot.visuals[index].geometry {
-                    lagrange_cad::Geometry::Mesh { scale, .. } => [scale.x as f32, scale.y as f32, scale.z as f32],
-                    _ => [1.0; 3],
-                };
-                let link = &description.robot.visuals[index].link;
-                match bytes.and_then(|bytes| mesh::parse(&bytes, &path, scale).map_err(|e| e.to_string())) {
-                    Ok(parts) => meshes[index] = parts,
-                    Err(e) => {
-                        warn!("link `{link}`: cannot read the mesh {}: {e}; the visual is left out", path.display())
-                    }
+            for (file, bytes) in visual_meshes(&description).zip(bytes) {
+                let scale = file.scale.map(|c| c as f32).into();
+                match bytes.and_then(|bytes| mesh::parse(&bytes, file.path, scale).map_err(|e| e.to_string())) {
+                    Ok(parts) => meshes[file.index] = parts,
+                    Err(e) => warn!(
+                        "link `{}`: cannot read the mesh {}: {e}; the visual is left out",
+                        file.link,
+                        file.path.display()
+                    ),
                 }
             }
             meshes
         };
         #[cfg(not(feature = "render"))]
-        drop(files);
+        drop(bytes);
         Self {
             description,
             #[cfg(feature = "render")]
@@ -113,12 +102,10 @@ impl RobotAsset {
     }
 }
 
-/// The visuals' mesh files: (index in the visuals, resolved path).
-pub(crate) fn visual_mesh_paths(description: &Description) -> impl Iterator<Item = (usize, std::path::PathBuf)> + '_ {
-    description
-        .meshes()
-        .filter(|m| m.role == lagrange_cad::GeometryRole::Visual)
-        .map(|m| (m.index, m.path.to_path_buf()))
+/// The visual meshes `description` resolved, which a reader reads (none without the
+/// `render` feature: nothing would show them).
+pub(crate) fn visual_meshes(description: &Description) -> impl Iterator<Item = MeshReference<'_>> {
+    description.meshes().filter(|m| cfg!(feature = "render") && m.role == GeometryRole::Visual)
 }
 
 /// Logs every import warning of `description`.

@@ -82,22 +82,19 @@ impl AssetLoader for RobotAssetLoader {
         let text = String::from_utf8(bytes).map_err(|_| RobotLoadError::NotText { path: path.clone() })?;
         let description = lagrange_cad::parse_str(&text, &path, &UrdfOptions::default())?;
         asset::log_warnings(&description);
-        let mut files = Vec::new();
-        if cfg!(feature = "render") {
-            let root = std::fs::canonicalize(&self.root).unwrap_or_else(|_| self.root.clone());
-            for (index, file) in asset::visual_mesh_paths(&description) {
-                // Meshes come through the asset reader too (so they reload with the
-                // robot): only those under the asset folder have an asset path.
-                let bytes = match file.strip_prefix(&root) {
-                    Ok(asset_path) => {
-                        load_context.read_asset_bytes(asset_path.to_path_buf()).await.map_err(|e| e.to_string())
-                    }
-                    Err(_) => Err(format!("outside the asset folder {}", root.display())),
-                };
-                files.push((index, file, bytes));
-            }
+        let root = std::fs::canonicalize(&self.root).unwrap_or_else(|_| self.root.clone());
+        let mut bytes = Vec::new();
+        for file in asset::visual_meshes(&description) {
+            // Meshes come through the asset reader too (so they reload with the robot):
+            // only those under the asset folder have an asset path.
+            bytes.push(match file.path.strip_prefix(&root) {
+                Ok(asset_path) => {
+                    load_context.read_asset_bytes(asset_path.to_path_buf()).await.map_err(|e| e.to_string())
+                }
+                Err(_) => Err(format!("outside the asset folder {}", root.display())),
+            });
         }
-        Ok(RobotAsset::with_mesh_files(description, files))
+        Ok(RobotAsset::with_mesh_bytes(description, bytes))
     }
 
     fn extensions(&self) -> &[&str] {

@@ -35,18 +35,8 @@ impl TriangleMesh {
 /// triangles share no vertices) and the file's normals, or smooth ones computed when
 /// it has none, otherwise.
 pub(crate) fn parse(bytes: &[u8], path: &Path, scale: [f32; 3]) -> std::io::Result<Vec<TriangleMesh>> {
-    let loader = mesh_loader::Loader::default();
-    let extension = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
-    let scene = match extension.as_str() {
-        "stl" => loader.load_stl_from_slice(bytes, path)?,
-        "obj" => loader.load_obj_from_slice(bytes, path)?,
-        "dae" => loader.load_collada_from_slice(bytes, path)?,
-        other => {
-            let problem = format!("`.{other}` is not a mesh format the plugin reads (STL, OBJ, DAE)");
-            return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, problem));
-        }
-    };
-    let is_stl = extension == "stl";
+    let scene = mesh_loader::Loader::default().load_from_slice(bytes, path)?;
+    let is_stl = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("stl"));
     let parts = scene.meshes.iter().enumerate().map(|(i, part)| {
         let color = scene.materials.get(i).and_then(|m| m.color.diffuse);
         let mut mesh = if is_stl { flat(&part.vertices, &part.faces) } else { shared(part) };
