@@ -482,13 +482,13 @@ fn a_very_stiff_motor_current_does_not_stall_dormand_prince() {
     let mut sim = Simulator::new(model, Integrator::DormandPrince { rtol: 1e-10, atol: 1e-12 }, 1e-3).unwrap();
     sim.set_command(0, Command::Voltage(6.0)).unwrap();
     let mut state = SimState::at_rest(DVector::zeros(1));
-    let started = std::time::Instant::now();
     let mut previous = 0.0;
     run(&mut sim, &mut state, 0.1, |_, s| {
         let algebraic = (6.0 - 0.05 * 20.0 * 0.5 * (previous + s.qd[0])) / 1.2;
         assert!((s.current[0] - algebraic).abs() < 1e-12 * algebraic.abs(), "t = {}", s.time);
+        // A stalled step control would shrink its internal step towards L / R.
+        assert!(s.step_size > 1e-6, "t = {}: internal step {} s", s.time, s.step_size);
         previous = s.qd[0];
     });
     assert!(state.qd[0] > 1.0, "the motor turns the arm: {}", state.qd[0]);
-    assert!(started.elapsed().as_secs_f64() < 10.0, "{:?}", started.elapsed());
 }

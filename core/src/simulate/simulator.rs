@@ -8,7 +8,7 @@ use super::integrator::{Integrator, dopri};
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
-use crate::model::{BuildError, JointKind, Model, validate_model};
+use crate::model::{BuildError, JointKind, Model, PositionLimits, validate_model};
 use crate::spatial::Force;
 
 /// Why the simulator refused a setting or stopped.
@@ -607,28 +607,18 @@ impl Simulator {
     /// The mechanical energy both change is booked as impact losses, so the ledger
     /// balances.
     fn stops_and_sticking(&mut self, state: &mut SimState) {
-        let model = &self.config.model;
-        let past = |k: usize, q: f64| {
-            let joint = &model.joints()[k];
-            joint
-                .limits
-                .filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
-        };
-        if (0..model.nv()).any(|k| past(k, state.q[k]).is_some()) {
-            let data = &mut self.work.scratch.data;
-            let before = crate::kinetic_energy(model, data, &state.q, &state.qd)
-                + crate::potential_energy(model, data, &state.q);
-            for k in 0..model.nv() {
-                if let Some(l) = past(k, state.q[k]) {
+        let nv = self.config.model.nv();
+        if (0..nv).any(|k| past_stop(&self.config.model, k, state.q[k]).is_some()) {
+            let before = self.mechanical_energy(state);
+            for k in 0..nv {
+                if let Some(l) = past_stop(&self.config.model, k, state.q[k]) {
                     // Enforced limits have lower ≤ upper, both finite (`validate_model`
                     // in `Simulator::new`), so the clamp cannot panic.
-                    debug_assert!(l.lower <= l.upper, "joint `{}`: inverted enforced limits", model.joints()[k].name);
+                    debug_assert!(l.lower <= l.upper, "joint {k}: inverted enforced limits");
                     state.q[k] = state.q[k].clamp(l.lower, l.upper);
                 }
             }
-            let after = crate::kinetic_energy(model, data, &state.q, &state.qd)
-                + crate::potential_energy(model, data, &state.q);
-            state.energy.impacts += before - after;
+            state.energy.impacts += before - self.mechanical_energy(state);
         }
         self.stop_joints(state);
     }
@@ -706,4 +696,10 @@ impl Simulator {
 enum Bound {
     Lower,
     Upper,
+}
+
+/// The enforced limits of joint `k` when `q` [rad or m] lies past them.
+fn past_stop(model: &Model, k: usize, q: f64) -> Option<PositionLimits> {
+    let joint = &model.joints()[k];
+    joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
 }
