@@ -105,19 +105,22 @@ pub fn skipped(what: &str) {
     ));
 }
 
-/// Writes `SKIPPED: {why}` to the process's stderr itself, past the test harness's
-/// capture (which swallows `eprintln!` of a passing test), so that a skip is seen in
-/// every `cargo test` run.
+/// Writes `SKIPPED: {why}` to stderr where every `cargo test` run shows it ([`loud`]).
 pub fn skip(why: &str) {
-    use std::io::Write;
-    let _ = writeln!(std::io::stderr(), "SKIPPED: {why}");
+    loud("SKIPPED", why);
 }
 
-/// Writes `EXPECTED FAILURE: {what}` to the process's stderr past the harness's
-/// capture (as [`skip`] does): a case that fails on purpose is named in every run.
+/// Writes `EXPECTED FAILURE: {what}` where every run shows it ([`loud`]): a case that
+/// fails on purpose is named, never silent.
 pub fn expected_failure(what: &str) {
+    loud("EXPECTED FAILURE", what);
+}
+
+/// Writes `{label}: {text}` to the process's stderr itself, past the test harness's
+/// capture (which swallows `eprintln!` of a passing test).
+fn loud(label: &str, text: &str) {
     use std::io::Write;
-    let _ = writeln!(std::io::stderr(), "EXPECTED FAILURE: {what}");
+    let _ = writeln!(std::io::stderr(), "{label}: {text}");
 }
 
 fn files_below(dir: &Path, extensions: &[&str], out: &mut Vec<PathBuf>) {

@@ -75,7 +75,10 @@ pub fn cases() -> Vec<Case> {
     cases.push(urdf_case("assets/ur5/ur5_robot.urdf".into(), &ur5).expect("the bundled UR5 imports"));
     let files = lagrange_test_support::sample_files("urdf_", &[".urdf", ".xacro"]);
     let samples: Vec<Case> = files.iter().filter_map(|f| urdf_case(lagrange_test_support::sample_name(f), f)).collect();
-    assert!(samples.len() >= 2, "the CAD samples that import: {}", samples.len());
+    // Every sample URDF imports but the named expected failures: 6 of the collection,
+    // or the 3 the repository keeps (the Fusion 360 xacro, the Panda, the UR5).
+    let expected = if lagrange_test_support::sample_collection().is_some() { 6 } else { 3 };
+    assert_eq!(samples.len(), expected, "the CAD samples that import");
     cases.extend(samples);
     cases
 }
