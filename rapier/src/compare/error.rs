@@ -45,12 +45,4 @@ pub enum CompareError {
         /// The number of steps asked for.
         levels: usize,
     },
-    /// An effort limit that is not a positive number.
-    #[error("joint `{joint}` has the effort limit {limit} N m or N; expected a positive number")]
-    EffortLimit {
-        /// The joint.
-        joint: String,
-        /// [N m or N] the limit.
-        limit: f64,
-    },
 }
