@@ -9,7 +9,7 @@ use crate::spatial::{Force, Motion, SpatialInertia, Transform};
 /// after that no algorithm allocates.
 ///
 /// Each field says which algorithm fills it. Per-body vectors have
-/// `model.n_bodies()` entries (index 0 is the world); per-joint vectors have `nv`.
+/// `model.n_bodies()` entries (index 0 is the world); joint vectors have `nv` entries.
 #[derive(Clone, Debug)]
 pub struct Data {
     /// Pose of body `i` in its parent body: [`crate::forward_kinematics`].
@@ -51,14 +51,18 @@ pub struct Data {
     pub(crate) aba_d_u: Vec<(f64, f64)>,
     /// ABA's velocity-product acceleration `c = v × S q̇` per body: [`crate::aba`].
     pub(crate) aba_c: Vec<Motion>,
+    /// ABA's `U = IA S`, `D⁻¹` and `u = τ − Sᵀ pA` of spherical and free-flyer joints
+    /// (their first `nv` columns and entries): [`crate::aba`].
+    pub(crate) aba_multi: Vec<(Matrix6<f64>, Matrix6<f64>, Vector6<f64>)>,
     /// A 6 × nv Jacobian: [`crate::frame_jacobian`], [`crate::point_jacobian`],
     /// [`crate::center_of_mass_jacobian`] write their result here.
     pub jacobian: Matrix6xX<f64>,
-    /// Joint motion subspaces in world axes (about the world origin): [`crate::christoffel_symbols`].
+    /// Motion-subspace columns in world axes (about the world origin), one per velocity
+    /// coordinate: [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub s_world: Vec<Motion>,
     /// Composite inertias in world axes (about the world origin): [`crate::christoffel_symbols`].
     pub composite_world: Vec<SpatialInertia>,
-    /// Rates Ṡ = v × S of the world-axis motion subspaces: [`crate::coriolis_matrix`].
+    /// Rates Ṡ = v × S of the world-axis motion-subspace columns: [`crate::coriolis_matrix`].
     pub s_dot_world: Vec<Motion>,
     /// Subtree sums of the body-level Coriolis factors B(I, v), world axes: [`crate::coriolis_matrix`].
     pub coriolis_composite: Vec<Matrix6<f64>>,
@@ -67,6 +71,10 @@ pub struct Data {
     /// [N m s/rad] the Christoffel-consistent Coriolis matrix C(q, q̇) of (5.24):
     /// [`crate::coriolis_matrix`].
     pub coriolis: DMatrix<f64>,
+    /// The centroidal momentum matrix A_g (6 × nv; rows: linear momentum \[kg m/s\], then
+    /// angular momentum about the centre of mass [kg m²/s], world axes), so that
+    /// `h_g = A_g q̇`: [`crate::centroidal_map`].
+    pub centroidal_map: Matrix6xX<f64>,
 }
 
 impl Data {
@@ -92,13 +100,15 @@ impl Data {
             aba_u: vec![Vector6::zeros(); nb],
             aba_d_u: vec![(0.0, 0.0); nb],
             aba_c: vec![Motion::zero(); nb],
+            aba_multi: vec![(Matrix6::zeros(), Matrix6::zeros(), Vector6::zeros()); nb],
             jacobian: Matrix6xX::zeros(nv),
-            s_world: vec![Motion::zero(); nb],
+            s_world: vec![Motion::zero(); nv],
             composite_world: vec![SpatialInertia::zero(); nb],
-            s_dot_world: vec![Motion::zero(); nb],
+            s_dot_world: vec![Motion::zero(); nv],
             coriolis_composite: vec![Matrix6::zeros(); nb],
             christoffel: vec![0.0; nv * nv * nv],
             coriolis: DMatrix::zeros(nv, nv),
+            centroidal_map: Matrix6xX::zeros(nv),
         }
     }
 

@@ -1,6 +1,6 @@
 //! # Lagrange — reduced-coordinate robot dynamics
 //!
-//! A fixed-base robot is a constant [`Model`] (built with [`ModelBuilder`]) and a
+//! A robot is a constant [`Model`] (built with [`ModelBuilder`]) and a
 //! [`Data`] of preallocated buffers. The algorithms are free functions after
 //! Featherstone's *Rigid Body Dynamics Algorithms* that write into `Data` and
 //! allocate nothing:
@@ -16,11 +16,15 @@
 //! | φ(q), C q̇ + φ | [`gravity_vector`], [`bias`] |
 //! | c_ijk, C(q, q̇) | [`christoffel_symbols`], [`coriolis_matrix`] |
 //! | K, P | [`kinetic_energy`], [`potential_energy`] |
+//! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
 //!
 //! [`textbook`] is the chapter's Euler–Lagrange path, an independent reference;
 //! [`inertia`] holds the rigid-body inertia formulas of section 5.1.
 //!
 //! Units are SI. Joint vectors are in the model's joint order ([`Model::joints`]).
+//! A floating base or a spherical joint makes `q` longer than `q̇` (quaternions):
+//! [`configuration`] holds every operation on `q` (`integrate`, `difference`,
+//! `neutral`, `normalize`), with Pinocchio's conventions.
 //!
 //! ```
 //! use lagrange::{ModelBuilder, JointSpec, JointType, JointKind, SpatialInertia, Transform, Data, rnea};
@@ -42,6 +46,7 @@
 
 pub mod actuator;
 mod algorithms;
+pub mod configuration;
 mod data;
 pub mod dh;
 pub mod inertia;
@@ -56,6 +61,6 @@ pub use algorithms::*;
 pub use data::Data;
 pub use model::{
     BuildError, Frame, FrameKind, Joint, JointDynamics, JointKind, JointSpec, JointType, Model, ModelBuilder,
-    PositionLimits,
+    PositionLimits, ROOT_JOINT, UNIVERSE,
 };
 pub use spatial::{Force, Motion, SpatialInertia, Transform};

@@ -49,7 +49,16 @@ struct Axes {
 }
 
 /// Computes D, ∂D/∂q, C and φ at (`q`, `qd`) along the textbook path.
+///
+/// # Panics
+/// For a model with a spherical or free-flyer joint: the chapter's derivation is for
+/// joints with one coordinate each.
 pub fn lagrange_terms(model: &Model, q: &DVector<f64>, qd: &DVector<f64>) -> LagrangeTerms {
+    assert!(
+        model.is_scalar(),
+        "the textbook path needs joints with one degree of freedom; `{}` has others",
+        model.name()
+    );
     let n = model.nv();
     let mut data = Data::new(model);
     forward_kinematics(model, &mut data, q);

@@ -35,17 +35,17 @@ pub fn center_of_mass_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>)
         data.composite_world[i] = model.inertia(i).transformed(&data.x_world_body[i]);
     }
     for i in (1..model.n_bodies()).rev() {
-        // Column i − 1: the motion of joint i carries the whole subtree of body i.
+        // The columns of joint i: its motion carries the whole subtree of body i, whose
+        // centre of mass moves with v_O + ω × c (world axes, about the world origin).
         let sub = data.composite_world[i];
         let x = &data.x_world_body[i];
         let joint = model.joint(i);
-        let axis = x.rotation * joint.axis.into_inner();
-        let linear = if joint.kind.is_rotational() {
-            axis.cross(&(sub.first_moment - x.translation * sub.mass))
-        } else {
-            axis * sub.mass
-        };
-        data.jacobian.fixed_view_mut::<3, 1>(0, i - 1).copy_from(&(linear / mass));
+        let iv = model.idx_v(i - 1);
+        for c in 0..joint.kind.nv() {
+            let m = x.act_motion(&joint.subspace_column(c));
+            let linear = m.linear * sub.mass + m.angular.cross(&sub.first_moment);
+            data.jacobian.fixed_view_mut::<3, 1>(0, iv + c).copy_from(&(linear / mass));
+        }
         let p = model.parent(i);
         if p != 0 {
             data.composite_world[p] += sub;

@@ -4,17 +4,41 @@ use nalgebra::DVector;
 
 use crate::model::Model;
 
-/// Panics with a clear message when `v` does not have one entry per joint.
-/// Sizes are the caller's contract (as in nalgebra), not user input.
+/// Panics with a clear message when `v` (a velocity, acceleration or torque) does not
+/// have `nv` entries. Sizes are the caller's contract (as in nalgebra), not user input.
 #[inline]
 pub(crate) fn joint_vector(model: &Model, v: &DVector<f64>, what: &str) {
     assert_eq!(
         v.len(),
         model.nv(),
-        "{what} has {} entries, model `{}` has {} joints",
+        "{what} has {} entries, model `{}` has {} degrees of freedom",
         v.len(),
         model.name(),
         model.nv()
+    );
+}
+
+/// Panics with a clear message when the configuration `q` does not have `nq` entries.
+#[inline]
+pub(crate) fn configuration(model: &Model, q: &DVector<f64>) {
+    assert_eq!(
+        q.len(),
+        model.nq(),
+        "q has {} entries, model `{}` has {} configuration coordinates",
+        q.len(),
+        model.name(),
+        model.nq()
+    );
+}
+
+/// Panics with a clear message when an algorithm that needs every joint to have one
+/// degree of freedom is given a model with a spherical or free-flyer joint.
+#[inline]
+pub(crate) fn scalar(model: &Model, algorithm: &str) {
+    assert!(
+        model.is_scalar(),
+        "{algorithm} needs joints with one degree of freedom each; model `{}` has a spherical or free-flyer joint",
+        model.name()
     );
 }
 

@@ -20,12 +20,17 @@ use super::kinematics::forward_kinematics;
 use crate::data::Data;
 use crate::model::Model;
 
-/// Prepares `data.s_world` and `data.composite_world` for configuration `q`.
+/// Prepares `data.s_world` (per velocity coordinate) and `data.composite_world`
+/// (per body) for configuration `q`.
 pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
     forward_kinematics(model, data, q);
     for i in 1..model.n_bodies() {
         let x = &data.x_world_body[i];
-        data.s_world[i] = x.act_motion(&model.joint(i).motion_subspace());
+        let joint = model.joint(i);
+        let iv = model.idx_v(i - 1);
+        for c in 0..joint.kind.nv() {
+            data.s_world[iv + c] = x.act_motion(&joint.subspace_column(c));
+        }
         data.composite_world[i] = model.inertia(i).transformed(x);
     }
     for i in (1..model.n_bodies()).rev() {
@@ -46,7 +51,7 @@ fn mass_matrix_derivative(model: &Model, data: &Data, i: usize, j: usize, k: usi
     } else {
         return 0.0;
     };
-    let (s_i, s_lo, s_hi) = (&data.s_world[i], &data.s_world[lo], &data.s_world[hi]);
+    let (s_i, s_lo, s_hi) = (&data.s_world[i - 1], &data.s_world[lo - 1], &data.s_world[hi - 1]);
     if model.supports(i, lo) {
         0.0
     } else if model.supports(i, hi) {
@@ -70,7 +75,13 @@ fn symbol(model: &Model, data: &Data, i: usize, j: usize, k: usize) -> f64 {
 
 /// Every Christoffel symbol at `q`, written to `data.christoffel`; read them with
 /// [`Data::christoffel`].
+///
+/// # Panics
+/// For a model with a spherical or free-flyer joint: quaternion coordinates are not
+/// the velocity coordinates, so the symbols of (5.22) are not defined there (use
+/// [`crate::coriolis_matrix`]).
 pub fn christoffel_symbols(model: &Model, data: &mut Data, q: &DVector<f64>) {
+    super::check::scalar(model, "christoffel_symbols");
     prepare(model, data, q);
     let n = model.nv();
     for k in 0..n {

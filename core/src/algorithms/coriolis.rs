@@ -14,6 +14,7 @@ use nalgebra::{DMatrix, DVector, Matrix6};
 
 use super::check;
 use super::christoffel::prepare;
+use super::kinematics::block;
 use crate::data::Data;
 use crate::model::Model;
 use crate::spatial::{Force, Motion, skew};
@@ -28,9 +29,15 @@ pub fn coriolis_matrix<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>, 
     data.v[0] = Motion::zero();
     for i in 1..n {
         let p = model.parent(i);
-        let v = data.v[p] + data.s_world[i].scale(qd[i - 1]);
+        let columns = block(model, i);
+        let mut v = data.v[p];
+        for c in columns.clone() {
+            v = v + data.s_world[c].scale(qd[c]);
+        }
         data.v[i] = v;
-        data.s_dot_world[i] = v.cross(&data.s_world[i]);
+        for c in columns {
+            data.s_dot_world[c] = v.cross(&data.s_world[c]);
+        }
         let inertia = model.inertia(i).transformed(&data.x_world_body[i]);
         let i_mat = inertia.to_matrix();
         let momentum = inertia.mul_motion(&v);
@@ -47,17 +54,21 @@ pub fn coriolis_matrix<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>, 
     }
     data.coriolis.fill(0.0);
     for k in 1..n {
+        let ic = &data.composite_world[k];
+        let bc = &data.coriolis_composite[k];
         let mut j = k;
         // j ⪯ k: C_kj = Sₖ · (Iᶜₖ Ṡⱼ + Bᶜₖ Sⱼ); and the mirror entry C_jk = Sⱼ · (Iᶜₖ Ṡₖ + Bᶜₖ Sₖ).
         while j != 0 {
-            let ic = &data.composite_world[k];
-            let bc = &data.coriolis_composite[k];
-            let (s_k, s_j) = (&data.s_world[k], &data.s_world[j]);
-            let f_kj = ic.mul_motion(&data.s_dot_world[j]) + Force::from_vector(&(bc * s_j.to_vector()));
-            data.coriolis[(k - 1, j - 1)] = s_k.dot(&f_kj);
-            if j != k {
-                let f_jk = ic.mul_motion(&data.s_dot_world[k]) + Force::from_vector(&(bc * s_k.to_vector()));
-                data.coriolis[(j - 1, k - 1)] = s_j.dot(&f_jk);
+            for ck in block(model, k) {
+                for cj in block(model, j) {
+                    let (s_k, s_j) = (&data.s_world[ck], &data.s_world[cj]);
+                    let f_kj = ic.mul_motion(&data.s_dot_world[cj]) + Force::from_vector(&(bc * s_j.to_vector()));
+                    data.coriolis[(ck, cj)] = s_k.dot(&f_kj);
+                    if j != k {
+                        let f_jk = ic.mul_motion(&data.s_dot_world[ck]) + Force::from_vector(&(bc * s_k.to_vector()));
+                        data.coriolis[(cj, ck)] = s_j.dot(&f_jk);
+                    }
+                }
             }
             j = model.parent(j);
         }

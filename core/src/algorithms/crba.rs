@@ -18,22 +18,30 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a nalg
         data.composite[i] = *model.inertia(i);
     }
     for i in (1..model.n_bodies()).rev() {
-        // F = Iᶜᵢ Sᵢ, carried up the path to the root: D[i, j] = Sⱼ · F in body j.
-        let mut f = data.composite[i].mul_motion(&model.joint(i).motion_subspace());
-        let mut j = i;
-        loop {
-            let mut value = model.joint(j).motion_subspace().dot(&f);
-            if j == i {
-                value += model.joint(i).actuator.armature();
+        let joint_i = model.joint(i);
+        let vi = model.idx_v(i - 1);
+        for c in 0..joint_i.kind.nv() {
+            // F = Iᶜᵢ Sᵢ,c, carried up the path to the root: D[j, i] = Sⱼ · F in body j.
+            let mut f = data.composite[i].mul_motion(&joint_i.subspace_column(c));
+            let mut j = i;
+            loop {
+                let joint_j = model.joint(j);
+                let vj = model.idx_v(j - 1);
+                for r in 0..joint_j.kind.nv() {
+                    let mut value = joint_j.subspace_column(r).dot(&f);
+                    if j == i && r == c && joint_i.kind.is_scalar() {
+                        value += joint_i.actuator.armature();
+                    }
+                    data.mass_matrix[(vi + c, vj + r)] = value;
+                    data.mass_matrix[(vj + r, vi + c)] = value;
+                }
+                let p = model.parent(j);
+                if p == 0 {
+                    break;
+                }
+                f = data.x_parent_body[j].act_force(&f);
+                j = p;
             }
-            data.mass_matrix[(i - 1, j - 1)] = value;
-            data.mass_matrix[(j - 1, i - 1)] = value;
-            let p = model.parent(j);
-            if p == 0 {
-                break;
-            }
-            f = data.x_parent_body[j].act_force(&f);
-            j = p;
         }
         let p = model.parent(i);
         if p != 0 {

@@ -12,7 +12,9 @@ pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVe
     forward_kinematics_motion(model, data, q, qd, None);
     (1..model.n_bodies())
         .map(|i| {
-            let rotor = 0.5 * model.joint(i).actuator.armature() * qd[i - 1] * qd[i - 1];
+            let joint = model.joint(i);
+            let iv = model.idx_v(i - 1);
+            let rotor = if joint.kind.is_scalar() { 0.5 * joint.actuator.armature() * qd[iv] * qd[iv] } else { 0.0 };
             0.5 * data.v[i].dot(&model.inertia(i).mul_motion(&data.v[i])) + rotor
         })
         .sum()

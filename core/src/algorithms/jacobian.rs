@@ -17,15 +17,15 @@ pub fn point_jacobian(model: &Model, data: &mut Data, body: usize, p_world: &Vec
     while i != 0 {
         let x = &data.x_world_body[i];
         let joint = model.joint(i);
-        let axis = x.rotation * joint.axis.into_inner();
-        let (linear, angular) = if joint.kind.is_rotational() {
-            (axis.cross(&(p_world - x.translation)), axis)
-        } else {
-            (axis, Vector3::zeros())
-        };
-        let mut col = data.jacobian.column_mut(i - 1);
-        col.fixed_rows_mut::<3>(0).copy_from(&linear);
-        col.fixed_rows_mut::<3>(3).copy_from(&angular);
+        let iv = model.idx_v(i - 1);
+        for c in 0..joint.kind.nv() {
+            // The column as a world-axis motion about the world origin, moved to the point.
+            let m = x.act_motion(&joint.subspace_column(c));
+            let linear = m.linear + m.angular.cross(p_world);
+            let mut col = data.jacobian.column_mut(iv + c);
+            col.fixed_rows_mut::<3>(0).copy_from(&linear);
+            col.fixed_rows_mut::<3>(3).copy_from(&m.angular);
+        }
         i = model.parent(i);
     }
 }

@@ -10,13 +10,27 @@ use crate::spatial::{Motion, Transform};
 
 /// Fills `data.x_parent_body` and `data.x_world_body` for the configuration `q`.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
-    check::joint_vector(model, q, "q");
+    check::configuration(model, q);
     for i in 1..model.n_bodies() {
-        let joint = model.joint(i);
-        let x_parent_body = joint.x_parent_joint * joint.joint_transform(q[i - 1]);
+        let x_parent_body = placement(model, q, i);
         data.x_parent_body[i] = x_parent_body;
         data.x_world_body[i] = data.x_world_body[model.parent(i)] * x_parent_body;
     }
+}
+
+/// Pose of body `i` in its parent body at configuration `q`.
+#[inline]
+pub(crate) fn placement(model: &Model, q: &DVector<f64>, i: usize) -> Transform {
+    let joint = model.joint(i);
+    let iq = model.idx_q(i - 1);
+    joint.x_parent_joint * joint.joint_transform_of(&q.as_slice()[iq..iq + joint.kind.nq()])
+}
+
+/// The entries of body `i`'s joint in a joint vector (velocity, acceleration, torque).
+#[inline]
+pub(crate) fn block(model: &Model, i: usize) -> std::ops::Range<usize> {
+    let iv = model.idx_v(i - 1);
+    iv..iv + model.joint(i).kind.nv()
 }
 
 /// Forward kinematics with motion: poses, then `data.v` and `data.a` (body frames,
@@ -34,13 +48,14 @@ pub fn forward_kinematics_motion(
     }
     forward_kinematics(model, data, q);
     for i in 1..model.n_bodies() {
-        let s = model.joint(i).motion_subspace();
+        let joint = model.joint(i);
+        let range = block(model, i);
         let x = &data.x_parent_body[i];
         let p = model.parent(i);
-        let v_joint = s.scale(qd[i - 1]);
+        let v_joint = joint.motion_of(&qd.as_slice()[range.clone()]);
         let v = x.inverse_act_motion(&data.v[p]) + v_joint;
-        let qdd_i = qdd.map_or(0.0, |a| a[i - 1]);
-        data.a[i] = x.inverse_act_motion(&data.a[p]) + s.scale(qdd_i) + v.cross(&v_joint);
+        let a_joint = qdd.map_or(Motion::zero(), |a| joint.motion_of(&a.as_slice()[range]));
+        data.a[i] = x.inverse_act_motion(&data.a[p]) + a_joint + v.cross(&v_joint);
         data.v[i] = v;
     }
 }

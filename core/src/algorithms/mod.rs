@@ -3,6 +3,7 @@
 
 mod aba;
 mod center_of_mass;
+mod centroidal;
 mod check;
 mod christoffel;
 mod coriolis;
@@ -14,6 +15,7 @@ mod rnea;
 
 pub use aba::{aba, aba_with_external};
 pub use center_of_mass::{center_of_mass, center_of_mass_jacobian};
+pub use centroidal::{CentroidalMomentum, centroidal_map, centroidal_momentum};
 pub use christoffel::christoffel_symbols;
 pub use coriolis::coriolis_matrix;
 pub use crba::crba;

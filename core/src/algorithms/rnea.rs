@@ -5,6 +5,7 @@
 use nalgebra::DVector;
 
 use super::check;
+use super::kinematics::{block, placement};
 use crate::data::Data;
 use crate::model::Model;
 use crate::spatial::{Force, Motion};
@@ -71,21 +72,21 @@ fn inverse_dynamics(
     qdd: Option<&DVector<f64>>,
     f_ext: Option<&[Force]>,
 ) {
-    check::joint_vector(model, q, "q");
+    check::configuration(model, q);
     // Gravity enters as a fictitious acceleration of the base (erratum 9 of the digest).
     data.v[0] = Motion::zero();
     data.a[0] = Motion::new(nalgebra::Vector3::zeros(), -model.gravity());
     for i in 1..model.n_bodies() {
         let joint = model.joint(i);
-        let k = i - 1;
-        let x = joint.x_parent_joint * joint.joint_transform(q[k]);
+        let range = block(model, i);
+        let x = placement(model, q, i);
         data.x_parent_body[i] = x;
         data.x_world_body[i] = data.x_world_body[model.parent(i)] * x;
-        let s = joint.motion_subspace();
         let p = model.parent(i);
-        let v_joint = s.scale(qd.map_or(0.0, |v| v[k]));
+        let v_joint = qd.map_or(Motion::zero(), |v| joint.motion_of(&v.as_slice()[range.clone()]));
+        let a_joint = qdd.map_or(Motion::zero(), |a| joint.motion_of(&a.as_slice()[range]));
         let v = x.inverse_act_motion(&data.v[p]) + v_joint;
-        let a = x.inverse_act_motion(&data.a[p]) + s.scale(qdd.map_or(0.0, |a| a[k])) + v.cross(&v_joint);
+        let a = x.inverse_act_motion(&data.a[p]) + a_joint + v.cross(&v_joint);
         let inertia = model.inertia(i);
         let mut f = inertia.mul_motion(&a) + v.cross_force(&inertia.mul_motion(&v));
         if let Some(f_ext) = f_ext {
@@ -96,8 +97,13 @@ fn inverse_dynamics(
         data.f[i] = f;
     }
     for i in (1..model.n_bodies()).rev() {
-        let armature = model.joint(i).actuator.armature() * qdd.map_or(0.0, |a| a[i - 1]);
-        data.tau[i - 1] = model.joint(i).motion_subspace().dot(&data.f[i]) + armature;
+        let joint = model.joint(i);
+        let range = block(model, i);
+        let start = range.start;
+        joint.project_force(&data.f[i], &mut data.tau.as_mut_slice()[range]);
+        if joint.kind.is_scalar() {
+            data.tau[start] += joint.actuator.armature() * qdd.map_or(0.0, |a| a[start]);
+        }
         let p = model.parent(i);
         if p != 0 {
             let f_parent = data.x_parent_body[i].act_force(&data.f[i]);

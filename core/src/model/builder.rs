@@ -12,7 +12,7 @@ use crate::spatial::{SpatialInertia, Transform};
 /// What a joint given to the builder does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointType {
-    /// A moving joint with one degree of freedom.
+    /// A moving joint of the given kind.
     Moving(JointKind),
     /// A weld: the child link is merged into its parent's body, its frame kept.
     Fixed,
@@ -31,7 +31,8 @@ pub struct JointSpec {
     pub child: String,
     /// Placement of the joint frame in the parent link's frame at `q = 0`.
     pub x_parent_joint: Transform,
-    /// Axis in the joint frame; normalised by the builder; ignored for fixed joints.
+    /// Axis in the joint frame; normalised by the builder; ignored for fixed,
+    /// spherical and free-flyer joints.
     pub axis: Vector3<f64>,
     /// Position limits, if any.
     pub limits: Option<PositionLimits>,
@@ -158,6 +159,19 @@ pub enum BuildError {
         /// What it must be.
         expected: &'static str,
     },
+    /// A spherical or free-flyer joint given something only a one-degree-of-freedom
+    /// joint can have.
+    #[error(
+        "joint `{joint}` is a {kind} joint, which takes no {what}: only joints with one degree of freedom have limits, friction and an actuator"
+    )]
+    NotScalar {
+        /// The joint.
+        joint: String,
+        /// `spherical` or `floating`.
+        kind: &'static str,
+        /// What it was given (`position limits`).
+        what: &'static str,
+    },
     /// Enforced position limits with `lower > upper`: no position satisfies them.
     #[error(
         "joint `{joint}` has enforced position limits with lower {lower} {unit} > upper {upper} {unit}; swap them, or keep them unenforced"
@@ -194,12 +208,21 @@ impl BuildError {
             BuildError::UnknownLink { joint, .. }
             | BuildError::ZeroAxis { joint, .. }
             | BuildError::BadJointValue { joint, .. }
+            | BuildError::NotScalar { joint, .. }
             | BuildError::InvertedLimits { joint, .. } => Some(joint),
             BuildError::SeveralParents { second, .. } => Some(second),
             _ => None,
         }
     }
 }
+
+/// The name of the free-flyer that [`ModelBuilder::floating_base`] puts under the
+/// root link (Pinocchio's).
+pub const ROOT_JOINT: &str = "root_joint";
+
+/// The name of body 0 of a floating-base model, the world the free-flyer moves in
+/// (Pinocchio's).
+pub const UNIVERSE: &str = "universe";
 
 /// Collects links and joints in any order and builds a [`Model`]: checks the tree,
 /// orders bodies depth-first from the root (children in the order their joints were
@@ -210,12 +233,19 @@ pub struct ModelBuilder {
     gravity: Vector3<f64>,
     links: Vec<(String, SpatialInertia)>,
     joints: Vec<JointSpec>,
+    floating_base: bool,
 }
 
 impl ModelBuilder {
     /// An empty robot called `name`, with gravity −9.81 m/s² along z.
     pub fn new(name: impl Into<String>) -> Self {
-        Self { name: name.into(), gravity: Vector3::new(0.0, 0.0, -9.81), links: Vec::new(), joints: Vec::new() }
+        Self {
+            name: name.into(),
+            gravity: Vector3::new(0.0, 0.0, -9.81),
+            links: Vec::new(),
+            joints: Vec::new(),
+            floating_base: false,
+        }
     }
 
     /// Sets gravity [m/s², world frame].
@@ -236,8 +266,19 @@ impl ModelBuilder {
         self
     }
 
+    /// Whether the root link floats: a free-flyer called [`ROOT_JOINT`] joins it to
+    /// the world (body 0, called [`UNIVERSE`]), as Pinocchio's
+    /// `buildModel(urdf, JointModelFreeFlyer())` does.
+    pub fn floating_base(&mut self, floating: bool) -> &mut Self {
+        self.floating_base = floating;
+        self
+    }
+
     /// Checks the tree and builds the model.
     pub fn build(&self) -> Result<Model, BuildError> {
+        if self.floating_base {
+            return self.with_root_joint()?.build();
+        }
         let link_index = self.index_links()?;
         self.check_numbers()?;
         let parent_joint = self.parent_joints(&link_index)?;
@@ -253,6 +294,10 @@ impl ModelBuilder {
             parents: vec![0],
             subtree_end: Vec::new(),
             joints: Vec::new(),
+            idx_q: Vec::new(),
+            idx_v: Vec::new(),
+            dof_body: Vec::new(),
+            nq: 0,
             body_names: vec![self.links[root].0.clone()],
             inertias: vec![SpatialInertia::zero()],
             frames: Vec::new(),
@@ -305,7 +350,36 @@ impl ModelBuilder {
             let p = model.parents[i];
             model.subtree_end[p] = model.subtree_end[p].max(model.subtree_end[i]);
         }
+        for (k, joint) in model.joints.iter().enumerate() {
+            model.idx_q.push(model.nq);
+            model.idx_v.push(model.dof_body.len());
+            model.nq += joint.kind.nq();
+            model.dof_body.extend(std::iter::repeat_n(k + 1, joint.kind.nv()));
+        }
         Ok(model)
+    }
+
+    /// This builder without [`Self::floating_base`], with the world as a massless link
+    /// [`UNIVERSE`] and the free-flyer [`ROOT_JOINT`] from it to the root link.
+    fn with_root_joint(&self) -> Result<ModelBuilder, BuildError> {
+        let link_index = self.index_links()?;
+        let parent_joint = self.parent_joints(&link_index)?;
+        let root = self.find_root(&parent_joint, &link_index)?;
+        let mut fixed = self.clone();
+        fixed.floating_base = false;
+        fixed.links.insert(0, (UNIVERSE.to_string(), SpatialInertia::zero()));
+        fixed.joints.insert(
+            0,
+            JointSpec::new(
+                ROOT_JOINT,
+                JointType::Moving(JointKind::FreeFlyer),
+                UNIVERSE,
+                self.links[root].0.clone(),
+                Transform::identity(),
+                Vector3::z(),
+            ),
+        );
+        Ok(fixed)
     }
 
     /// Attaches the child of joint `j` below `parent_body`: a new body for a moving
@@ -338,7 +412,7 @@ impl ModelBuilder {
         let joint = Joint {
             name: spec.name.clone(),
             kind,
-            axis: normalised_axis(spec)?,
+            axis: if kind.is_scalar() { normalised_axis(spec)? } else { Vector3::z_axis() },
             x_parent_joint: x_body_joint,
             limits: spec.limits,
             effort_limit: spec.effort_limit,
@@ -476,6 +550,9 @@ struct WalkItem {
 /// finite and ≥ 0, and the actuator ([`crate::actuator::Actuator::validate`]).
 /// Position limits are finite already ([`ModelBuilder::build`] checks every number).
 pub(crate) fn validate_joint(joint: &Joint) -> Result<(), BuildError> {
+    if !joint.kind.is_scalar() {
+        return validate_multi_dof(joint);
+    }
     let rotational = joint.kind.is_rotational();
     let bad = |quantity, value, unit, expected| BuildError::BadJointValue {
         joint: joint.name.clone(),
@@ -505,6 +582,22 @@ pub(crate) fn validate_joint(joint: &Joint) -> Result<(), BuildError> {
         return Err(BuildError::InvertedLimits { joint: joint.name.clone(), lower: l.lower, upper: l.upper, unit });
     }
     joint.actuator.validate().map_err(|e| bad(e.quantity, e.value, e.unit, e.expected))
+}
+
+/// A spherical or free-flyer joint has no limits, no declared friction and the ideal
+/// actuator: the simulator's stops, friction and motors act on one coordinate.
+fn validate_multi_dof(joint: &Joint) -> Result<(), BuildError> {
+    let given = [
+        (joint.limits.is_some(), "position limits"),
+        (joint.effort_limit.is_some(), "effort limit"),
+        (joint.velocity_limit.is_some(), "velocity limit"),
+        (joint.dynamics != JointDynamics::default(), "damping or friction"),
+        (joint.actuator != Actuator::default(), "actuator"),
+    ];
+    match given.iter().find(|(set, _)| *set) {
+        Some((_, what)) => Err(BuildError::NotScalar { joint: joint.name.clone(), kind: joint.kind.name(), what }),
+        None => Ok(()),
+    }
 }
 
 /// Checks a model made elsewhere than by [`ModelBuilder::build`] (a copy with other

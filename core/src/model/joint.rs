@@ -1,14 +1,15 @@
 //! Joints: the kinds the model supports, their limits and their motion.
 
-use nalgebra::{Unit, Vector3};
+use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
 
 use crate::actuator::Actuator;
-use crate::spatial::{Motion, Transform};
+use crate::spatial::{Force, Motion, Transform};
 
-/// The kind of a moving joint (one degree of freedom each).
+/// The kind of a moving joint.
 ///
 /// Fixed joints never reach a [`crate::Model`]: the builder merges the child link
-/// into its parent body and keeps its frame.
+/// into its parent body and keeps its frame. Configuration and velocity layouts are
+/// Pinocchio's (see [`JointKind::nq`], [`JointKind::nv`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointKind {
     /// Rotation about the axis, within limits.
@@ -18,21 +19,54 @@ pub enum JointKind {
     Continuous,
     /// Translation along the axis \[m\].
     Prismatic,
+    /// A ball joint: `q = [qx, qy, qz, qw]`, the unit quaternion of the child's axes in
+    /// the joint's placement; velocity `[ωx, ωy, ωz]` [rad/s], child axes.
+    Spherical,
+    /// A free body (Pinocchio's `JointModelFreeFlyer`): `q = [x, y, z, qx, qy, qz, qw]`,
+    /// the child's origin \[m\] and axes in the joint's placement; velocity
+    /// `[vx, vy, vz, ωx, ωy, ωz]`, the linear velocity of the child's origin [m/s] and
+    /// its angular velocity [rad/s], both in the child's axes.
+    FreeFlyer,
 }
 
 impl JointKind {
-    /// The URDF spelling of the kind.
+    /// The URDF spelling of the kind (`spherical` is not URDF's; `floating` is).
     pub fn name(&self) -> &'static str {
         match self {
             JointKind::Revolute => "revolute",
             JointKind::Continuous => "continuous",
             JointKind::Prismatic => "prismatic",
+            JointKind::Spherical => "spherical",
+            JointKind::FreeFlyer => "floating",
         }
     }
 
-    /// Whether the joint rotates (revolute or continuous).
+    /// Whether the joint rotates about one axis (revolute or continuous).
     pub fn is_rotational(&self) -> bool {
-        !matches!(self, JointKind::Prismatic)
+        matches!(self, JointKind::Revolute | JointKind::Continuous)
+    }
+
+    /// Number of configuration coordinates: 1, 4 (spherical) or 7 (free-flyer).
+    pub fn nq(&self) -> usize {
+        match self {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+            JointKind::Spherical => 4,
+            JointKind::FreeFlyer => 7,
+        }
+    }
+
+    /// Number of velocity coordinates (degrees of freedom): 1, 3 or 6.
+    pub fn nv(&self) -> usize {
+        match self {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => 1,
+            JointKind::Spherical => 3,
+            JointKind::FreeFlyer => 6,
+        }
+    }
+
+    /// Whether the joint has one degree of freedom (an axis, limits and an actuator).
+    pub fn is_scalar(&self) -> bool {
+        self.nv() == 1
     }
 }
 
@@ -63,13 +97,15 @@ pub struct JointDynamics {
 pub struct Joint {
     /// The joint's name (unique in the model).
     pub name: String,
-    /// Revolute, continuous or prismatic.
+    /// Revolute, continuous, prismatic, spherical or free-flyer.
     pub kind: JointKind,
-    /// Unit axis in the joint frame (which is also the moved body's frame).
+    /// Unit axis in the joint frame (which is also the moved body's frame); unused by
+    /// spherical and free-flyer joints.
     pub axis: Unit<Vector3<f64>>,
-    /// Placement of the joint frame in the parent body's frame at `q = 0`.
+    /// Placement of the joint frame in the parent body's frame at the neutral
+    /// configuration.
     pub x_parent_joint: Transform,
-    /// Position limits, if the source declares them.
+    /// Position limits, if the source declares them (one-degree-of-freedom joints).
     pub limits: Option<PositionLimits>,
     /// [N m] or \[N\] largest effort, if declared.
     pub effort_limit: Option<f64>,
@@ -78,28 +114,91 @@ pub struct Joint {
     /// Friction declared by the source file (URDF `<dynamics>`).
     pub dynamics: JointDynamics,
     /// The gearbox, motor and friction driving the joint (ideal by default). Its
-    /// armature r² I_m enters D(q) in every algorithm.
+    /// armature r² I_m enters D(q) in every algorithm. Spherical and free-flyer
+    /// joints are unactuated: theirs is always the ideal default.
     pub actuator: Actuator,
 }
 
 impl Joint {
-    /// The motion of the joint frame relative to its placement at `q = 0`:
-    /// `x_placement_joint(q)`.
+    /// The motion of a one-degree-of-freedom joint's frame relative to its placement:
+    /// `x_placement_joint(q)`. Multi-degree-of-freedom joints use
+    /// [`Self::joint_transform_of`].
     #[inline]
     pub fn joint_transform(&self, q: f64) -> Transform {
         match self.kind {
-            JointKind::Revolute | JointKind::Continuous => Transform::from_axis_angle(&self.axis, q),
             JointKind::Prismatic => Transform::from_translation(self.axis.into_inner() * q),
+            _ => Transform::from_axis_angle(&self.axis, q),
         }
     }
 
-    /// The motion subspace `S` (one column) in the joint frame: the spatial velocity
-    /// of the moved body per unit joint velocity.
+    /// `x_placement_joint(q)` for any kind, from the joint's own `nq` coordinates.
+    /// Quaternions are normalised here, so a slightly drifted one still gives a rotation.
     #[inline]
-    pub fn motion_subspace(&self) -> Motion {
+    pub fn joint_transform_of(&self, q: &[f64]) -> Transform {
+        match self.kind {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => self.joint_transform(q[0]),
+            JointKind::Spherical => Transform::new(rotation_of(&q[0..4]), Vector3::zeros()),
+            JointKind::FreeFlyer => Transform::new(rotation_of(&q[3..7]), Vector3::new(q[0], q[1], q[2])),
+        }
+    }
+
+    /// Column `c` of the motion subspace `S` (6 × nv) in the joint frame: the spatial
+    /// velocity of the moved body per unit of velocity coordinate `c`. Constant in the
+    /// body frame for every kind, so the joints' bias accelerations `Ṡ q̇` vanish.
+    #[inline]
+    pub fn subspace_column(&self, c: usize) -> Motion {
+        let unit = |i: usize| Vector3::from_fn(|r, _| if r == i { 1.0 } else { 0.0 });
         match self.kind {
             JointKind::Revolute | JointKind::Continuous => Motion::new(self.axis.into_inner(), Vector3::zeros()),
             JointKind::Prismatic => Motion::new(Vector3::zeros(), self.axis.into_inner()),
+            JointKind::Spherical => Motion::new(unit(c), Vector3::zeros()),
+            JointKind::FreeFlyer if c < 3 => Motion::new(Vector3::zeros(), unit(c)),
+            JointKind::FreeFlyer => Motion::new(unit(c - 3), Vector3::zeros()),
         }
     }
+
+    /// The motion subspace of a one-degree-of-freedom joint (its only column).
+    #[inline]
+    pub fn motion_subspace(&self) -> Motion {
+        self.subspace_column(0)
+    }
+
+    /// `S v`: the joint velocity in the joint frame from the joint's `nv` velocity
+    /// coordinates (or accelerations).
+    #[inline]
+    pub fn motion_of(&self, v: &[f64]) -> Motion {
+        match self.kind {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => self.motion_subspace().scale(v[0]),
+            JointKind::Spherical => Motion::new(Vector3::new(v[0], v[1], v[2]), Vector3::zeros()),
+            JointKind::FreeFlyer => Motion::new(Vector3::new(v[3], v[4], v[5]), Vector3::new(v[0], v[1], v[2])),
+        }
+    }
+
+    /// `Sᵀ f`: the generalized forces of the joint's `nv` coordinates from a wrench on
+    /// the moved body (joint frame), written to `out`.
+    #[inline]
+    pub fn project_force(&self, f: &Force, out: &mut [f64]) {
+        match self.kind {
+            JointKind::Revolute | JointKind::Continuous | JointKind::Prismatic => {
+                out[0] = self.motion_subspace().dot(f)
+            }
+            JointKind::Spherical => out[..3].copy_from_slice(f.torque.as_slice()),
+            JointKind::FreeFlyer => {
+                out[..3].copy_from_slice(f.force.as_slice());
+                out[3..6].copy_from_slice(f.torque.as_slice());
+            }
+        }
+    }
+}
+
+/// The rotation of a quaternion stored `[x, y, z, w]`, normalised.
+#[inline]
+pub(crate) fn rotation_of(q: &[f64]) -> nalgebra::Matrix3<f64> {
+    quaternion_of(q).to_rotation_matrix().into_inner()
+}
+
+/// The unit quaternion stored `[x, y, z, w]` (Pinocchio's and Eigen's coefficient order).
+#[inline]
+pub(crate) fn quaternion_of(q: &[f64]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(q[3], q[0], q[1], q[2]))
 }

@@ -7,7 +7,8 @@ mod joint;
 mod model;
 
 pub(crate) use builder::validate_model;
-pub use builder::{BuildError, JointSpec, JointType, ModelBuilder};
+pub use builder::{BuildError, JointSpec, JointType, ModelBuilder, ROOT_JOINT, UNIVERSE};
 pub use frame::{Frame, FrameKind};
+pub(crate) use joint::quaternion_of;
 pub use joint::{Joint, JointDynamics, JointKind, PositionLimits};
 pub use model::Model;

@@ -5,12 +5,15 @@ use nalgebra::Vector3;
 use super::{Frame, FrameKind, Joint};
 use crate::spatial::SpatialInertia;
 
-/// A fixed-base robot as a tree of rigid bodies, constant after
-/// [`crate::ModelBuilder::build`].
+/// A robot as a tree of rigid bodies, constant after [`crate::ModelBuilder::build`].
 ///
-/// Body 0 is the world (with every link welded to it); bodies `1..=nv` are ordered
-/// parents first (`parent(i) < i`), depth-first from the root. Body `i` is moved by
-/// joint `i`, whose velocity is `qd[i - 1]`.
+/// Body 0 is the world (with every link welded to it); bodies `1..=n_joints` are
+/// ordered parents first (`parent(i) < i`), depth-first from the root. Body `i` is
+/// moved by joint `i - 1` of [`Self::joints`], whose coordinates are
+/// `q[idx_q(i - 1) ..][.. nq]` and `qd[idx_v(i - 1) ..][.. nv]`. A floating-base robot's
+/// root joint is a [`crate::JointKind::FreeFlyer`], so `q` holds `nq()` coordinates and
+/// `qd` `nv()` (quaternions make `nq > nv`); every joint vector (`qd`, `qdd`, `tau`)
+/// has `nv()` entries, root block first.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
     pub(crate) name: String,
@@ -18,6 +21,13 @@ pub struct Model {
     pub(crate) parents: Vec<usize>,
     pub(crate) subtree_end: Vec<usize>,
     pub(crate) joints: Vec<Joint>,
+    /// Per joint: index of its first configuration coordinate.
+    pub(crate) idx_q: Vec<usize>,
+    /// Per joint: index of its first velocity coordinate.
+    pub(crate) idx_v: Vec<usize>,
+    /// Per velocity coordinate: the body its joint moves.
+    pub(crate) dof_body: Vec<usize>,
+    pub(crate) nq: usize,
     pub(crate) body_names: Vec<String>,
     pub(crate) inertias: Vec<SpatialInertia>,
     pub(crate) frames: Vec<Frame>,
@@ -29,12 +39,67 @@ impl Model {
         &self.name
     }
 
-    /// Number of degrees of freedom (= number of moving joints = length of `q`).
+    /// Number of degrees of freedom: the length of `qd`, `qdd` and `tau` (the number
+    /// of moving joints when each has one).
     pub fn nv(&self) -> usize {
+        self.dof_body.len()
+    }
+
+    /// Number of configuration coordinates: the length of `q` (`nv()` unless a joint
+    /// is spherical or a free-flyer).
+    pub fn nq(&self) -> usize {
+        self.nq
+    }
+
+    /// Number of moving joints.
+    pub fn n_joints(&self) -> usize {
         self.joints.len()
     }
 
-    /// Number of bodies including the world (`nv() + 1`).
+    /// Whether every joint has one degree of freedom (so `q`, `qd` and the joints
+    /// share one index: joint `k` is `q[k]` and `qd[k]`).
+    pub fn is_scalar(&self) -> bool {
+        self.joints.len() == self.dof_body.len()
+    }
+
+    /// Whether the root joint is a free-flyer.
+    pub fn has_floating_base(&self) -> bool {
+        self.joints.first().is_some_and(|j| j.kind == super::JointKind::FreeFlyer)
+    }
+
+    /// Index in `q` of joint `k`'s first configuration coordinate.
+    #[inline]
+    pub fn idx_q(&self, k: usize) -> usize {
+        self.idx_q[k]
+    }
+
+    /// Index in `qd` of joint `k`'s first velocity coordinate.
+    #[inline]
+    pub fn idx_v(&self, k: usize) -> usize {
+        self.idx_v[k]
+    }
+
+    /// The body whose joint owns velocity coordinate `v` (its joint is `dof_body(v) - 1`).
+    #[inline]
+    pub fn dof_body(&self, v: usize) -> usize {
+        self.dof_body[v]
+    }
+
+    /// Index in `q` of velocity coordinate `v`'s position when its joint has one
+    /// degree of freedom (`None` for a spherical or free-flyer joint's coordinates).
+    #[inline]
+    pub fn scalar_q_index(&self, v: usize) -> Option<usize> {
+        let k = self.dof_body[v] - 1;
+        self.joints[k].kind.is_scalar().then(|| self.idx_q[k])
+    }
+
+    /// The joint that owns velocity coordinate `v`.
+    #[inline]
+    pub fn dof_joint(&self, v: usize) -> &Joint {
+        &self.joints[self.dof_body[v] - 1]
+    }
+
+    /// Number of bodies including the world (`n_joints() + 1`).
     pub fn n_bodies(&self) -> usize {
         self.parents.len()
     }
@@ -47,7 +112,8 @@ impl Model {
     /// A copy of this model with the actuators `actuators` (one per joint, in joint order).
     ///
     /// # Panics
-    /// When `actuators` does not have one entry per joint.
+    /// When `actuators` does not have one entry per joint (spherical and free-flyer
+    /// joints take theirs too, and [`crate::Simulator::new`] refuses one that is not ideal).
     pub fn with_actuators(&self, actuators: &[crate::actuator::Actuator]) -> Model {
         assert_eq!(actuators.len(), self.nv(), "one actuator per joint");
         let mut model = self.clone();
@@ -80,7 +146,7 @@ impl Model {
         model
     }
 
-    /// A copy of this model in which the motor driving joint `joint` (velocity index)
+    /// A copy of this model in which the motor driving joint `joint` (joint index)
     /// rides on the joint's parent body, as in 5.2.2: a point mass `mass` \[kg\] at
     /// `position` \[m\], given in the joint's frame at q = 0 (so `[0, 0, 0]` puts it on
     /// the joint). A motor on the world adds nothing that moves. The rotor's spin
@@ -134,12 +200,14 @@ impl Model {
         &self.joints[i - 1]
     }
 
-    /// The moving joints in velocity order (`joints()[k]` is `q[k]`).
+    /// The moving joints in tree order (body `k + 1`'s joint is `joints()[k]`; its
+    /// coordinates start at [`Self::idx_q`]`(k)` and [`Self::idx_v`]`(k)`).
     pub fn joints(&self) -> &[Joint] {
         &self.joints
     }
 
-    /// Velocity index of the joint called `name`.
+    /// Index in [`Self::joints`] of the joint called `name` (for a scalar model also
+    /// its index in `q` and `qd`).
     pub fn joint_index(&self, name: &str) -> Option<usize> {
         self.joints.iter().position(|j| j.name == name)
     }

@@ -23,6 +23,7 @@
 
 mod command;
 mod integrator;
+mod layout;
 mod rhs;
 mod simulator;
 mod state;

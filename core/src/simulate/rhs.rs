@@ -2,12 +2,14 @@
 //! (D + r²I_m) q̈ = τ_actuator − F_v q̇ − F_c(q̇) − C q̇ − φ + Jᵀ f_ext,
 //! with the motors' electrical equations and the energy ledger's rates.
 //!
-//! The state is one flat vector `[q, q̇, i, ledger]`; joints held by static friction
+//! The state is one flat vector `[q, q̇, i, ledger]` and its rate the tangent vector
+//! `[q̇, q̈, di/dt, ledger rates]` ([`super::layout`]); joints held by static friction
 //! or by a stop are locked for the step (q̇ = q̈ = 0).
 
 use nalgebra::{DMatrix, DVector};
 
 use super::command::{Command, Controller, Gains};
+use super::layout::Layout;
 use crate::actuator::Actuator;
 use crate::data::Data;
 use crate::model::Model;
@@ -63,7 +65,7 @@ impl Scratch {
         let n = model.nv();
         Self {
             data: Data::new(model),
-            q: DVector::zeros(n),
+            q: DVector::zeros(model.nq()),
             qd: DVector::zeros(n),
             zero: DVector::zeros(n),
             tau: DVector::zeros(n),
@@ -77,19 +79,21 @@ impl Scratch {
     }
 }
 
-/// Evaluates `dx = f(x)`; fills `scratch` with the torques, currents and accelerations.
+/// Evaluates the rate `dx = f(x)`; fills `scratch` with the torques, currents and
+/// accelerations.
 pub(crate) fn evaluate(inputs: &Inputs, s: &mut Scratch, x: &DVector<f64>, dx: &mut DVector<f64>) {
     let model = inputs.model;
     let n = model.nv();
-    s.q.copy_from(&x.rows(0, n));
-    s.qd.copy_from(&x.rows(n, n));
+    let layout = Layout::new(model);
+    s.q.copy_from(&x.rows(0, layout.nq));
+    s.qd.copy_from(&x.rows(layout.qd(0), n));
     for k in 0..n {
         if inputs.locked[k] {
             s.qd[k] = 0.0;
         }
     }
     let mut rates = [0.0; LEDGER];
-    actuator_torques(inputs, s, x, dx, &mut rates);
+    actuator_torques(inputs, s, x, dx, &mut rates, &layout);
     for k in 0..n {
         let a = &inputs.actuators[k];
         let qd = s.qd[k];
@@ -113,7 +117,14 @@ pub(crate) fn evaluate(inputs: &Inputs, s: &mut Scratch, x: &DVector<f64>, dx: &
 
 /// Joint torques from the commands, motor currents and their rates into `dx`,
 /// electrical and mechanical powers into `rates`.
-fn actuator_torques(inputs: &Inputs, s: &mut Scratch, x: &DVector<f64>, dx: &mut DVector<f64>, rates: &mut [f64]) {
+fn actuator_torques(
+    inputs: &Inputs,
+    s: &mut Scratch,
+    x: &DVector<f64>,
+    dx: &mut DVector<f64>,
+    rates: &mut [f64],
+    layout: &Layout,
+) {
     let model = inputs.model;
     let n = model.nv();
     let mut any_target = false;
@@ -133,7 +144,7 @@ fn actuator_torques(inputs: &Inputs, s: &mut Scratch, x: &DVector<f64>, dx: &mut
             (Command::Voltage(v), Some(m)) => {
                 let v = m.saturate_voltage(v);
                 let i = if m.inductance > 0.0 {
-                    let i = x[2 * n + k];
+                    let i = x[layout.current(k)];
                     if inputs.coupled_current {
                         let mut rate = m.current_rate(v, i, omega_motor);
                         if m.current_limit.is_some_and(|l| i.abs() >= l && rate * i > 0.0) {
@@ -168,7 +179,7 @@ fn actuator_torques(inputs: &Inputs, s: &mut Scratch, x: &DVector<f64>, dx: &mut
         controller_torques(inputs, s);
     }
     for k in 0..n {
-        if let Some(limit) = model.joints()[k].effort_limit {
+        if let Some(limit) = model.dof_joint(k).effort_limit {
             // Effort limits are positive and finite (the builder's `validate_joint`,
             // checked again by `Simulator::new`), so the clamp cannot panic.
             debug_assert!(limit > 0.0 && limit.is_finite());
@@ -189,7 +200,11 @@ fn controller_torques(inputs: &Inputs, s: &mut Scratch) {
     for k in 0..n {
         let g = inputs.gains[k];
         s.net[k] = match inputs.commands[k] {
-            Command::Position { q, qd } => g.kp * (q - s.q[k]) + g.kd * (qd - s.qd[k]),
+            // Targets are refused on coordinates of spherical and free-flyer joints
+            // (`Simulator::set_command`), so the position index exists.
+            Command::Position { q, qd } => {
+                g.kp * (q - model.scalar_q_index(k).map_or(q, |i| s.q[i])) + g.kd * (qd - s.qd[k])
+            }
             Command::Velocity(v) => g.kd * (v - s.qd[k]),
             _ => 0.0,
         };

@@ -5,6 +5,7 @@ use thiserror::Error;
 
 use super::command::{Command, Controller, Gains};
 use super::integrator::{Integrator, dopri};
+use super::layout::Layout;
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
@@ -31,7 +32,7 @@ pub enum SimError {
         command: &'static str,
     },
     /// A vector of the wrong size.
-    #[error("{what} has {got} entries, expected {expected} (one per joint)")]
+    #[error("{what} has {got} entries, expected {expected}")]
     Size {
         /// Which vector.
         what: &'static str,
@@ -39,6 +40,17 @@ pub enum SimError {
         got: usize,
         /// The number of joints.
         expected: usize,
+    },
+    /// A position or velocity target, a current or a voltage for a coordinate of a
+    /// spherical or free-flyer joint, which takes only torques (generalized forces).
+    #[error(
+        "joint `{joint}` is a {kind} joint: its coordinates take torque commands only (targets, currents and voltages need a joint with one degree of freedom)"
+    )]
+    NotScalar {
+        /// The joint.
+        joint: String,
+        /// `spherical` or `floating`.
+        kind: &'static str,
     },
     /// The model breaks an invariant the simulator relies on (a model changed after
     /// [`crate::ModelBuilder::build`], for example by [`Model::with_actuators`]).
@@ -107,10 +119,16 @@ struct Modes {
 /// Buffers.
 struct Work {
     scratch: Scratch,
+    /// State at the step's start, at a stage, at the step's end ([`Layout`]).
     x: DVector<f64>,
     x_stage: DVector<f64>,
     x_new: DVector<f64>,
+    /// Rates at the stages (tangent vectors).
     stages: Vec<DVector<f64>>,
+    /// A stage's displacement from `x` (tangent vector).
+    displacement: DVector<f64>,
+    /// [rad/s, m/s] velocities of a stage, before `dexp⁻¹`.
+    velocity: DVector<f64>,
     minv: DMatrix<f64>,
     factor: DMatrix<f64>,
     column: DVector<f64>,
@@ -164,9 +182,9 @@ impl Simulator {
         // The invariants every clamp, division and index below relies on.
         validate_model(&model).map_err(|source| SimError::Model { robot: model.name().to_string(), source })?;
         let n = model.nv();
-        let actuators = model
-            .joints()
-            .iter()
+        // One per velocity coordinate; spherical and free-flyer joints' are ideal.
+        let actuators = (0..n)
+            .map(|k| model.dof_joint(k))
             .map(|j| Actuator {
                 joint_viscous: j.actuator.joint_viscous + j.dynamics.damping,
                 joint_coulomb: j.actuator.joint_coulomb + Coulomb::symmetric(j.dynamics.friction),
@@ -191,14 +209,17 @@ impl Simulator {
             // beyond, the exact update too (the current is then all but algebraic).
             Integrator::DormandPrince { .. } => stiffness_within(1e4),
         };
-        let size = 3 * n + LEDGER;
+        let layout = Layout::new(&model);
+        let (size, tangent) = (layout.state_len(), layout.tangent_len());
         Ok(Self {
             work: Work {
                 scratch: Scratch::new(&model),
                 x: DVector::zeros(size),
                 x_stage: DVector::zeros(size),
                 x_new: DVector::zeros(size),
-                stages: vec![DVector::zeros(size); 7],
+                stages: vec![DVector::zeros(tangent); 7],
+                displacement: DVector::zeros(tangent),
+                velocity: DVector::zeros(n),
                 minv: DMatrix::zeros(n, n),
                 factor: DMatrix::zeros(n, n),
                 column: DVector::zeros(n),
@@ -223,7 +244,8 @@ impl Simulator {
 
     /// Leaves the source's joint friction (URDF `<dynamics>`) out: only the actuators'.
     pub fn without_source_friction(mut self) -> Self {
-        self.config.actuators = self.config.model.joints().iter().map(|j| j.actuator).collect();
+        let model = &self.config.model;
+        self.config.actuators = (0..model.nv()).map(|k| model.dof_joint(k).actuator).collect();
         self
     }
 
@@ -232,7 +254,8 @@ impl Simulator {
         &self.config.model
     }
 
-    /// The actuators as simulated (source friction merged in), in joint order.
+    /// The actuators as simulated (source friction merged in), one per velocity
+    /// coordinate (ideal ones for spherical and free-flyer joints).
     pub fn actuators(&self) -> &[Actuator] {
         &self.config.actuators
     }
@@ -247,11 +270,17 @@ impl Simulator {
         self.integrator
     }
 
-    /// Sets joint `k`'s command (velocity index).
+    /// Sets the command of velocity coordinate `k` (for a scalar model, joint `k`).
+    /// A spherical or free-flyer joint's coordinates take [`Command::Torque`] only: a
+    /// generalized force (for a free-flyer: force, then moment, on the base in its axes).
     pub fn set_command(&mut self, k: usize, command: Command) -> Result<(), SimError> {
         let n = self.config.model.nv();
         if k >= n {
             return Err(SimError::Size { what: "the joint index", got: k, expected: n });
+        }
+        let joint = self.config.model.dof_joint(k);
+        if !joint.kind.is_scalar() && !matches!(command, Command::Torque(_)) {
+            return Err(SimError::NotScalar { joint: joint.name.clone(), kind: joint.kind.name() });
         }
         let kind = match command {
             Command::Current(_) => Some("current"),
@@ -369,8 +398,8 @@ impl Simulator {
 
     /// Advances `state` by one output step `dt`.
     pub fn step(&mut self, state: &mut SimState) -> Result<(), SimError> {
-        let n = self.config.model.nv();
-        for (what, v) in [("q", &state.q), ("qd", &state.qd), ("current", &state.current)] {
+        let (nq, nv) = (self.config.model.nq(), self.config.model.nv());
+        for (what, v, n) in [("q", &state.q, nq), ("qd", &state.qd, nv), ("current", &state.current, nv)] {
             if v.len() != n {
                 return Err(SimError::Size { what, got: v.len(), expected: n });
             }
@@ -390,34 +419,37 @@ impl Simulator {
     }
 
     fn load(&mut self, state: &SimState) {
-        let n = self.config.model.nv();
+        let layout = Layout::new(&self.config.model);
+        let n = layout.nv;
         let x = &mut self.work.x;
-        x.rows_mut(0, n).copy_from(&state.q);
-        x.rows_mut(n, n).copy_from(&state.qd);
-        x.rows_mut(2 * n, n).copy_from(&state.current);
-        x.rows_mut(3 * n, LEDGER).fill(0.0);
+        x.rows_mut(0, layout.nq).copy_from(&state.q);
+        x.rows_mut(layout.qd(0), n).copy_from(&state.qd);
+        x.rows_mut(layout.current(0), n).copy_from(&state.current);
+        x.rows_mut(layout.ledger(0), LEDGER).fill(0.0);
     }
 
     /// Copies `work.x_new` into `state` (ledger increments added) and handles stops,
     /// sticking and the exact current update.
     fn store(&mut self, state: &mut SimState, h: f64) {
-        let n = self.config.model.nv();
+        let layout = Layout::new(&self.config.model);
+        let n = layout.nv;
         self.work.qd_start.copy_from(&state.qd);
         let x = &self.work.x_new;
+        state.q.copy_from(&x.rows(0, layout.nq));
+        crate::configuration::normalize(&self.config.model, state.q.as_mut_slice());
         for k in 0..n {
-            state.q[k] = x[k];
-            state.qd[k] = if self.modes.locked[k] { 0.0 } else { x[n + k] };
-            state.current[k] = x[2 * n + k];
+            state.qd[k] = if self.modes.locked[k] { 0.0 } else { x[layout.qd(k)] };
+            state.current[k] = x[layout.current(k)];
         }
         for k in 0..n {
             self.refresh_current(state, k, self.work.qd_start[k], h);
         }
         let e = &mut state.energy;
-        e.electrical += x[3 * n];
-        e.resistive += x[3 * n + 1];
-        e.friction += x[3 * n + 2];
-        e.actuator_work += x[3 * n + 3];
-        e.external_work += x[3 * n + 4];
+        e.electrical += x[layout.ledger(0)];
+        e.resistive += x[layout.ledger(1)];
+        e.friction += x[layout.ledger(2)];
+        e.actuator_work += x[layout.ledger(3)];
+        e.external_work += x[layout.ledger(4)];
         state.time += h;
         self.stops_and_sticking(state);
     }
@@ -445,30 +477,34 @@ impl Simulator {
     fn fixed_step(&mut self, state: &mut SimState, h: f64, rk4: bool) {
         self.select_modes(state);
         self.load(state);
-        let n = self.config.model.nv();
         let inputs = inputs(&self.config, &self.modes);
+        let model = &self.config.model;
+        let layout = Layout::new(model);
         let w = &mut self.work;
         if rk4 {
             let weights = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
             let offsets = [0.0, 0.5, 0.5, 1.0];
-            w.x_new.copy_from(&w.x);
             for s in 0..4 {
-                w.x_stage.copy_from(&w.x);
+                w.displacement.fill(0.0);
                 if s > 0 {
-                    w.x_stage.axpy(offsets[s] * h, &w.stages[s - 1], 1.0);
+                    w.displacement.axpy(offsets[s] * h, &w.stages[s - 1], 1.0);
                 }
-                evaluate(&inputs, &mut w.scratch, &w.x_stage, &mut w.stages[s]);
-                w.x_new.axpy(weights[s] * h, &w.stages[s], 1.0);
+                stage(&inputs, w, &layout, s);
+            }
+            w.displacement.fill(0.0);
+            for (s, weight) in weights.iter().enumerate() {
+                w.displacement.axpy(weight * h, &w.stages[s], 1.0);
             }
         } else {
             evaluate(&inputs, &mut w.scratch, &w.x, &mut w.stages[0]);
-            w.x_new.copy_from(&w.x);
-            w.x_new.axpy(h, &w.stages[0], 1.0);
+            w.displacement.copy_from(&w.stages[0]);
+            w.displacement.scale_mut(h);
             // Semi-implicit: positions move with the new velocities.
-            for k in 0..n {
-                w.x_new[k] = w.x[k] + h * w.x_new[n + k];
+            for k in 0..layout.nv {
+                w.displacement[k] = h * (w.x[layout.qd(k)] + w.displacement[layout.nv + k]);
             }
         }
+        layout.advance(model, &w.x, &w.displacement, &mut w.x_new);
         self.store(state, h);
     }
 
@@ -486,28 +522,37 @@ impl Simulator {
             self.select_modes(state);
             self.load(state);
             let inputs = inputs(&self.config, &self.modes);
+            let model = &self.config.model;
+            let layout = Layout::new(model);
             let w = &mut self.work;
             for s in 0..7 {
-                w.x_stage.copy_from(&w.x);
+                w.displacement.fill(0.0);
                 for j in 0..s {
                     let a = dopri::A[s][j];
                     if a != 0.0 {
-                        w.x_stage.axpy(a * h, &w.stages[j], 1.0);
+                        w.displacement.axpy(a * h, &w.stages[j], 1.0);
                     }
                 }
-                evaluate(&inputs, &mut w.scratch, &w.x_stage, &mut w.stages[s]);
+                stage(&inputs, w, &layout, s);
             }
-            w.x_new.copy_from(&w.x);
+            w.displacement.fill(0.0);
             for s in 0..7 {
                 if dopri::B[s] != 0.0 {
-                    w.x_new.axpy(dopri::B[s] * h, &w.stages[s], 1.0);
+                    w.displacement.axpy(dopri::B[s] * h, &w.stages[s], 1.0);
                 }
             }
-            // Error norm over q, q̇ and currents.
+            layout.advance(model, &w.x, &w.displacement, &mut w.x_new);
+            // Error norm over the configuration's displacement, q̇ and currents.
             let mut sum = 0.0;
             for i in 0..3 * n {
                 let err: f64 = (0..7).map(|s| dopri::E[s] * w.stages[s][i]).sum::<f64>() * h;
-                let scale = atol + rtol * w.x[i].abs().max(w.x_new[i].abs());
+                let magnitude = if i < n {
+                    position_magnitude(model, &w.x, &w.x_new, i)
+                } else {
+                    let at = layout.nq + i - n;
+                    w.x[at].abs().max(w.x_new[at].abs())
+                };
+                let scale = atol + rtol * magnitude;
                 sum += (err / scale).powi(2);
             }
             let norm = (sum / (3 * n).max(1) as f64).sqrt();
@@ -590,11 +635,10 @@ impl Simulator {
     }
 
     fn at_limit(&self, state: &SimState, k: usize) -> Option<Bound> {
-        let joint = &self.config.model.joints()[k];
-        let limits = joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous)?;
-        if state.q[k] <= limits.lower {
+        let (limits, q) = enforced_limits(&self.config.model, k, &state.q)?;
+        if q <= limits.lower {
             Some(Bound::Lower)
-        } else if state.q[k] >= limits.upper {
+        } else if q >= limits.upper {
             Some(Bound::Upper)
         } else {
             None
@@ -608,14 +652,14 @@ impl Simulator {
     /// balances.
     fn stops_and_sticking(&mut self, state: &mut SimState) {
         let nv = self.config.model.nv();
-        if (0..nv).any(|k| past_stop(&self.config.model, k, state.q[k]).is_some()) {
+        if (0..nv).any(|k| past_stop(&self.config.model, k, &state.q).is_some()) {
             let before = self.mechanical_energy(state);
             for k in 0..nv {
-                if let Some(l) = past_stop(&self.config.model, k, state.q[k]) {
+                if let Some((l, i)) = past_stop(&self.config.model, k, &state.q) {
                     // Enforced limits have lower ≤ upper, both finite (`validate_model`
                     // in `Simulator::new`), so the clamp cannot panic.
                     debug_assert!(l.lower <= l.upper, "joint {k}: inverted enforced limits");
-                    state.q[k] = state.q[k].clamp(l.lower, l.upper);
+                    state.q[i] = state.q[i].clamp(l.lower, l.upper);
                 }
             }
             state.energy.impacts += before - self.mechanical_energy(state);
@@ -632,11 +676,8 @@ impl Simulator {
         let w = &mut self.work;
         let mut any = false;
         for (k, member) in w.members.iter_mut().enumerate() {
-            let joint = &model.joints()[k];
-            let limited = joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous);
-            let at_stop = limited.is_some_and(|l| {
-                (state.q[k] <= l.lower && state.qd[k] < 0.0) || (state.q[k] >= l.upper && state.qd[k] > 0.0)
-            });
+            let at_stop = enforced_limits(model, k, &state.q)
+                .is_some_and(|(l, q)| (q <= l.lower && state.qd[k] < 0.0) || (q >= l.upper && state.qd[k] > 0.0));
             let d = self.modes.direction[k];
             let crossed = self.config.actuators[k].has_coulomb() && d != 0.0 && state.qd[k] * d < 0.0;
             *member = at_stop || crossed || self.modes.locked[k];
@@ -678,9 +719,14 @@ impl Simulator {
         let model = &self.config.model;
         for (what, v) in [("position", &state.q), ("velocity", &state.qd), ("current", &state.current)] {
             if let Some(k) = v.iter().position(|x| !x.is_finite()) {
+                let joint = if what == "position" {
+                    (0..model.n_joints()).rev().find(|&j| model.idx_q(j) <= k).map_or(0, |j| j)
+                } else {
+                    model.dof_body(k) - 1
+                };
                 return Err(SimError::NotFinite {
                     robot: model.name().to_string(),
-                    joint: model.joints()[k].name.clone(),
+                    joint: model.joints()[joint].name.clone(),
                     what,
                     value: v[k],
                     time: state.time,
@@ -698,8 +744,50 @@ enum Bound {
     Upper,
 }
 
-/// The enforced limits of joint `k` when `q` [rad or m] lies past them.
-fn past_stop(model: &Model, k: usize, q: f64) -> Option<PositionLimits> {
-    let joint = &model.joints()[k];
-    joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous && !(l.lower..=l.upper).contains(&q))
+/// The enforced limits of velocity coordinate `k`'s joint, if it has one degree of
+/// freedom and enforced limits, with its position [rad or m] in `q`.
+fn enforced_limits(model: &Model, k: usize, q: &DVector<f64>) -> Option<(PositionLimits, f64)> {
+    let joint = model.dof_joint(k);
+    let limits = joint.limits.filter(|l| l.enforced && joint.kind != JointKind::Continuous)?;
+    Some((limits, q[model.scalar_q_index(k)?]))
+}
+
+/// The enforced limits of velocity coordinate `k`'s joint when its position lies past
+/// them, with the position's index in `q`.
+fn past_stop(model: &Model, k: usize, q: &DVector<f64>) -> Option<(PositionLimits, usize)> {
+    let (limits, position) = enforced_limits(model, k, q)?;
+    let index = model.scalar_q_index(k)?;
+    (!(limits.lower..=limits.upper).contains(&position)).then_some((limits, index))
+}
+
+/// Evaluates stage `s` at `x ⊕ displacement` into `stages[s]`, whose velocity block
+/// becomes the displacement's rate `dexp⁻¹(displacement) q̇` (Runge–Kutta–Munthe-Kaas;
+/// the identity for joints with one degree of freedom).
+fn stage(inputs: &Inputs, w: &mut Work, layout: &Layout, s: usize) {
+    let model = inputs.model;
+    layout.advance(model, &w.x, &w.displacement, &mut w.x_stage);
+    evaluate(inputs, &mut w.scratch, &w.x_stage, &mut w.stages[s]);
+    if !model.is_scalar() {
+        let n = layout.nv;
+        w.velocity.copy_from(&w.stages[s].rows(0, n));
+        crate::configuration::dexp_inverse(
+            model,
+            &w.displacement.as_slice()[..n],
+            w.velocity.as_slice(),
+            &mut w.stages[s].as_mut_slice()[..n],
+        );
+    }
+}
+
+/// The size of the position that velocity coordinate `k` moves, for the relative
+/// error tolerance: |q| of a one-degree-of-freedom joint, |x|, |y| or |z| of a
+/// free-flyer's origin for its linear coordinates, 1 for rotations.
+fn position_magnitude(model: &Model, x0: &DVector<f64>, x1: &DVector<f64>, k: usize) -> f64 {
+    let joint = model.dof_body(k) - 1;
+    let (iq, iv) = (model.idx_q(joint), model.idx_v(joint));
+    match model.joints()[joint].kind {
+        JointKind::FreeFlyer if k - iv < 3 => x0[iq + k - iv].abs().max(x1[iq + k - iv].abs()),
+        JointKind::FreeFlyer | JointKind::Spherical => 1.0,
+        _ => x0[iq].abs().max(x1[iq].abs()),
+    }
 }

@@ -28,9 +28,10 @@ pub struct EnergyLedger {
 pub struct SimState {
     /// \[s\] simulated time.
     pub time: f64,
-    /// [rad or m] joint positions.
+    /// [rad or m] configuration (`nq` entries; quaternions for spherical and
+    /// free-flyer joints, see [`crate::configuration`]).
     pub q: DVector<f64>,
-    /// [rad/s or m/s] joint velocities.
+    /// [rad/s or m/s] joint velocities (`nv` entries).
     pub qd: DVector<f64>,
     /// \[A\] motor currents (a state when the inductance is positive; the algebraic
     /// value of (5.13) otherwise; zero for joints without a motor).
@@ -42,16 +43,17 @@ pub struct SimState {
 }
 
 impl SimState {
-    /// A robot of `nv` joints at rest at `q`.
+    /// A robot at `q` (`nq` entries) moving with `qd` (`nv` entries), at time 0, no
+    /// motor current, an empty ledger.
+    pub fn new(q: DVector<f64>, qd: DVector<f64>) -> Self {
+        let nv = qd.len();
+        Self { time: 0.0, q, qd, current: DVector::zeros(nv), energy: EnergyLedger::default(), step_size: 0.0 }
+    }
+
+    /// A robot whose joints all have one degree of freedom (`nq = nv`) at rest at `q`;
+    /// a floating base or spherical joint needs [`Self::new`] with `nv` zeros.
     pub fn at_rest(q: DVector<f64>) -> Self {
         let n = q.len();
-        Self {
-            time: 0.0,
-            q,
-            qd: DVector::zeros(n),
-            current: DVector::zeros(n),
-            energy: EnergyLedger::default(),
-            step_size: 0.0,
-        }
+        Self::new(q, DVector::zeros(n))
     }
 }

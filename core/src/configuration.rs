@@ -1,0 +1,191 @@
+//! Operations on configurations: the only place that knows quaternions.
+//!
+//! A configuration `q` (`nq` entries) lives on the product of the joints' groups: ℝ
+//! for one-degree-of-freedom joints, SO(3) for spherical joints (a unit quaternion
+//! `[x, y, z, w]`), SE(3) for free-flyers (`[x, y, z, qx, qy, qz, qw]`). Velocities and
+//! displacements `v` (`nv` entries) are in the joints' tangent spaces, in the moved
+//! body's axes (Pinocchio's conventions and `joint-configuration` functions):
+//! `q ⊕ v = q · exp(v)` joint by joint. Integrators, the simulator and tests go
+//! through these functions and never touch a quaternion themselves. None allocates.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+use crate::model::{JointKind, Model, quaternion_of};
+use crate::spatial::{Motion, skew};
+
+/// The neutral configuration: zero for one-degree-of-freedom joints, the identity
+/// rotation (`w = 1`) and the origin for the others (Pinocchio's `neutral`).
+pub fn neutral(model: &Model) -> nalgebra::DVector<f64> {
+    let mut q = nalgebra::DVector::zeros(model.nq());
+    for (k, joint) in model.joints().iter().enumerate() {
+        let iq = model.idx_q(k);
+        match joint.kind {
+            JointKind::Spherical => q[iq + 3] = 1.0,
+            JointKind::FreeFlyer => q[iq + 6] = 1.0,
+            _ => {}
+        }
+    }
+    q
+}
+
+/// Scales every quaternion of `q` to unit length (the others are left alone).
+pub fn normalize(model: &Model, q: &mut [f64]) {
+    for (k, joint) in model.joints().iter().enumerate() {
+        if let Some(range) = quaternion_range(joint.kind, model.idx_q(k)) {
+            let block = &mut q[range];
+            let norm = block.iter().map(|x| x * x).sum::<f64>().sqrt();
+            block.iter_mut().for_each(|x| *x /= norm);
+        }
+    }
+}
+
+/// `out = q ⊕ v`: `q` moved by the displacement `v` (a velocity times a duration),
+/// each joint along its group's exponential map, the displacement in the moved body's
+/// axes. `out` may not alias `q`.
+pub fn integrate(model: &Model, q: &[f64], v: &[f64], out: &mut [f64]) {
+    for (k, joint) in model.joints().iter().enumerate() {
+        let (iq, iv) = (model.idx_q(k), model.idx_v(k));
+        match joint.kind {
+            JointKind::Spherical => {
+                let r = quaternion_of(&q[iq..iq + 4]) * exp3(&Vector3::from_column_slice(&v[iv..iv + 3]));
+                store_quaternion(&r, &mut out[iq..iq + 4]);
+            }
+            JointKind::FreeFlyer => {
+                let r0 = quaternion_of(&q[iq + 3..iq + 7]);
+                let linear = Vector3::from_column_slice(&v[iv..iv + 3]);
+                let angular = Vector3::from_column_slice(&v[iv + 3..iv + 6]);
+                let p = Vector3::from_column_slice(&q[iq..iq + 3]) + r0 * (left_jacobian(&angular) * linear);
+                out[iq..iq + 3].copy_from_slice(p.as_slice());
+                store_quaternion(&(r0 * exp3(&angular)), &mut out[iq + 3..iq + 7]);
+            }
+            _ => out[iq] = q[iq] + v[iv],
+        }
+    }
+}
+
+/// `out = q1 ⊖ q0`: the displacement `v` with `q0 ⊕ v = q1` (the shortest one for
+/// rotations; Pinocchio's `difference`).
+pub fn difference(model: &Model, q0: &[f64], q1: &[f64], out: &mut [f64]) {
+    for (k, joint) in model.joints().iter().enumerate() {
+        let (iq, iv) = (model.idx_q(k), model.idx_v(k));
+        match joint.kind {
+            JointKind::Spherical => {
+                let r = quaternion_of(&q0[iq..iq + 4]).inverse() * quaternion_of(&q1[iq..iq + 4]);
+                out[iv..iv + 3].copy_from_slice(log3(&r).as_slice());
+            }
+            JointKind::FreeFlyer => {
+                let r0 = quaternion_of(&q0[iq + 3..iq + 7]);
+                let r = r0.inverse() * quaternion_of(&q1[iq + 3..iq + 7]);
+                let angular = log3(&r);
+                let dp = Vector3::from_column_slice(&q1[iq..iq + 3]) - Vector3::from_column_slice(&q0[iq..iq + 3]);
+                let linear = left_jacobian_inverse(&angular) * (r0.inverse() * dp);
+                out[iv..iv + 3].copy_from_slice(linear.as_slice());
+                out[iv + 3..iv + 6].copy_from_slice(angular.as_slice());
+            }
+            _ => out[iv] = q1[iq] - q0[iq],
+        }
+    }
+}
+
+/// `out = dexp⁻¹(u) v`, per joint: the rate of the displacement `u` of
+/// `q(t) = q₀ ⊕ u(t)` when the body velocity is `v` (zero-based: the identity for
+/// one-degree-of-freedom joints). Runge–Kutta–Munthe-Kaas integrators need it to keep
+/// their order on SO(3) and SE(3): `u̇ = v + ½ [u, v] + 1/12 [u, [u, v]] − …`, summed
+/// through the sixth power of `ad_u` (the first term left out is about 1e-6 ‖ad_u‖⁸ |v|).
+/// `out` may alias neither `u` nor `v`.
+pub fn dexp_inverse(model: &Model, u: &[f64], v: &[f64], out: &mut [f64]) {
+    for (k, joint) in model.joints().iter().enumerate() {
+        let iv = model.idx_v(k);
+        match joint.kind {
+            JointKind::Spherical => {
+                let u = Motion::new(Vector3::from_column_slice(&u[iv..iv + 3]), Vector3::zeros());
+                let v = Motion::new(Vector3::from_column_slice(&v[iv..iv + 3]), Vector3::zeros());
+                out[iv..iv + 3].copy_from_slice(bernoulli_series(&u, &v).angular.as_slice());
+            }
+            JointKind::FreeFlyer => {
+                let motion = |x: &[f64]| {
+                    Motion::new(
+                        Vector3::from_column_slice(&x[iv + 3..iv + 6]),
+                        Vector3::from_column_slice(&x[iv..iv + 3]),
+                    )
+                };
+                let rate = bernoulli_series(&motion(u), &motion(v));
+                out[iv..iv + 3].copy_from_slice(rate.linear.as_slice());
+                out[iv + 3..iv + 6].copy_from_slice(rate.angular.as_slice());
+            }
+            _ => out[iv] = v[iv],
+        }
+    }
+}
+
+/// The quaternion coordinates of joint `kind` whose configuration starts at `iq`.
+pub(crate) fn quaternion_range(kind: JointKind, iq: usize) -> Option<std::ops::Range<usize>> {
+    match kind {
+        JointKind::Spherical => Some(iq..iq + 4),
+        JointKind::FreeFlyer => Some(iq + 3..iq + 7),
+        _ => None,
+    }
+}
+
+/// Σₖ Bₖ/k! ad_uᵏ v for ad_{−u}, k ≤ 6 (Bernoulli numbers 1, −½, 1/6, 0, −1/30, 0, 1/42).
+fn bernoulli_series(u: &Motion, v: &Motion) -> Motion {
+    const COEFFICIENTS: [f64; 7] = [1.0, 0.5, 1.0 / 12.0, 0.0, -1.0 / 720.0, 0.0, 1.0 / 30240.0];
+    let mut term = *v;
+    let mut sum = *v;
+    for c in &COEFFICIENTS[1..] {
+        term = u.cross(&term);
+        if *c != 0.0 {
+            sum = sum + term.scale(*c);
+        }
+    }
+    sum
+}
+
+/// The rotation `exp(ω̂)` of the rotation vector `omega` \[rad\].
+fn exp3(omega: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_scaled_axis(*omega)
+}
+
+/// The rotation vector \[rad\] of `r`, angle in [0, π].
+fn log3(r: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let (w, xyz) = if r.w < 0.0 { (-r.w, -r.imag()) } else { (r.w, r.imag()) };
+    let n = xyz.norm();
+    if n < 1e-8 {
+        // 2 atan2(n, w) / n = (2 / w)(1 − n² / (3 w²) + …)
+        xyz * (2.0 / w) * (1.0 - n * n / (3.0 * w * w))
+    } else {
+        xyz * (2.0 * n.atan2(w) / n)
+    }
+}
+
+/// SO(3)'s left Jacobian `V(ω) = I + (1 − cos θ)/θ² ω̂ + (θ − sin θ)/θ³ ω̂²`: the
+/// translation of `exp` on SE(3) is `V(ω) ρ`.
+fn left_jacobian(omega: &Vector3<f64>) -> Matrix3<f64> {
+    let theta2 = omega.norm_squared();
+    let (a, b) = if theta2 < 1e-8 {
+        (0.5 - theta2 / 24.0, 1.0 / 6.0 - theta2 / 120.0)
+    } else {
+        let theta = theta2.sqrt();
+        ((1.0 - theta.cos()) / theta2, (theta - theta.sin()) / (theta2 * theta))
+    };
+    let w = skew(omega);
+    Matrix3::identity() + w * a + w * w * b
+}
+
+/// `V(ω)⁻¹ = I − ½ ω̂ + (1 − θ sin θ / (2 (1 − cos θ)))/θ² ω̂²`.
+fn left_jacobian_inverse(omega: &Vector3<f64>) -> Matrix3<f64> {
+    let theta2 = omega.norm_squared();
+    let c = if theta2 < 1e-6 {
+        1.0 / 12.0 + theta2 / 720.0
+    } else {
+        let theta = theta2.sqrt();
+        (1.0 - theta * theta.sin() / (2.0 * (1.0 - theta.cos()))) / theta2
+    };
+    let w = skew(omega);
+    Matrix3::identity() - w * 0.5 + w * w * c
+}
+
+/// Writes `r` as `[x, y, z, w]`.
+fn store_quaternion(r: &UnitQuaternion<f64>, out: &mut [f64]) {
+    out.copy_from_slice(&[r.i, r.j, r.k, r.w]);
+}
