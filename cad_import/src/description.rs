@@ -66,17 +66,41 @@ pub struct MeshReference<'a> {
 }
 
 impl Description {
-    /// A description of `robot` in `format` at rest at q = 0, named after its model.
+    /// A description of `robot` in `format` at rest at its neutral configuration
+    /// (q = 0, identity rotations), named after its model.
     pub(crate) fn at_rest(robot: Robot, format: Format) -> Self {
         let nv = robot.model.nv();
         Self {
             name: robot.model.name().to_string(),
             format,
+            initial_q: lagrange::configuration::neutral(&robot.model),
             robot,
             poses: Vec::new(),
-            initial_q: DVector::zeros(nv),
             initial_qd: DVector::zeros(nv),
         }
+    }
+
+    /// This description with its root link floating (`--floating-base`): a free-flyer
+    /// [`lagrange::ROOT_JOINT`] joins it to the world, as Pinocchio's
+    /// `JointModelFreeFlyer` root does. Poses and the initial state gain the root block
+    /// first: the root link at the world origin, axes aligned, at rest. A model whose
+    /// root already floats (a URDF `floating` joint) is returned as it is.
+    pub fn with_floating_base(mut self) -> Result<Self, lagrange::BuildError> {
+        if self.robot.model.has_floating_base() {
+            return Ok(self);
+        }
+        let model = crate::check::floating_model(&self.robot.model)?;
+        let root_q = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        let prepend = |block: &[f64], rest: &DVector<f64>| {
+            DVector::from_iterator(block.len() + rest.len(), block.iter().chain(rest.iter()).copied())
+        };
+        self.initial_q = prepend(&root_q, &self.initial_q);
+        self.initial_qd = prepend(&[0.0; 6], &self.initial_qd);
+        for (_, q) in &mut self.poses {
+            *q = prepend(&root_q, q);
+        }
+        self.robot.model = model;
+        Ok(self)
     }
 
     /// The built-in robot `name` ([`lagrange::robots::names`]) at its default pose, or

@@ -113,9 +113,9 @@ pub enum ImportError {
         /// How many it should hold.
         expected: usize,
     },
-    /// A joint type that Lagrange does not support yet (`floating`, `planar`).
+    /// A joint type that Lagrange does not support (`planar`).
     #[error(
-        "{location}: {element}: type `{joint_type}`: {joint_type} joints are not supported yet (urdfdom reads them; Lagrange's core has no {joint_type} joint); expected revolute, continuous, prismatic or fixed"
+        "{location}: {element}: type `{joint_type}`: {joint_type} joints are not supported (urdfdom reads them; Lagrange's core has no {joint_type} joint: model it as two prismatic joints and a revolute one); expected revolute, continuous, prismatic, fixed or floating"
     )]
     UnsupportedJoint {
         /// The joint.

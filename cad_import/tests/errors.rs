@@ -269,8 +269,9 @@ fn inertial_needs_mass_and_inertia() {
 }
 
 #[test]
-fn floating_and_planar_joints_are_not_supported_yet() {
-    for kind in ["floating", "planar"] {
+fn planar_joints_are_not_supported() {
+    {
+        let kind = "planar";
         let joint =
             format!("  <joint name=\"base\" type=\"{kind}\">\n    <parent link=\"a\"/><child link=\"b\"/>\n  </joint>");
         let e = check(
@@ -278,8 +279,9 @@ fn floating_and_planar_joints_are_not_supported_yet() {
             4,
             3,
             &[&format!(
-                "<joint name=\"base\">: type `{kind}`: {kind} joints are not supported yet (urdfdom reads them; \
-                 Lagrange's core has no {kind} joint); expected revolute, continuous, prismatic or fixed"
+                "<joint name=\"base\">: type `{kind}`: {kind} joints are not supported (urdfdom reads them; \
+                 Lagrange's core has no {kind} joint: model it as two prismatic joints and a revolute one); \
+                 expected revolute, continuous, prismatic, fixed or floating"
             )],
         );
         assert!(matches!(e, ImportError::UnsupportedJoint { .. }));

@@ -443,13 +443,7 @@ const TABLE: &[(&str, Outcome)] = &[
         Opens { dof: 7, missing_meshes: 11, warnings: "NoInertial 28:3" },
     ),
     ("handwritten/colour_of_three_numbers.urdf", Opens { dof: 0, missing_meshes: 0, warnings: "Material 4:26 5:177" }),
-    (
-        "handwritten/floating_joint.urdf",
-        Refused {
-            at: "6:3",
-            says: "<joint name=\"free\">: type `floating`: floating joints are not supported yet (urdfdom reads them; Lagrange's core has no floating joint); expected revolute, continuous, prismatic or fixed",
-        },
-    ),
+    ("handwritten/floating_joint.urdf", Opens { dof: 6, missing_meshes: 0, warnings: "" }),
     ("handwritten/limit_without_effort.urdf", Opens { dof: 1, missing_meshes: 0, warnings: "NoLimitValue 6:98 6:98" }),
     (
         "handwritten/link_without_name.urdf",
@@ -699,15 +693,16 @@ fn the_table_covers_every_corpus_file_and_each_import_gives_its_row() {
     assert!(files.len() >= 30, "only {} corpus files", files.len());
 }
 
-/// The initial pose: 0, or the middle of the limits where 0 is outside them.
+/// The initial pose: neutral (0, identity rotations), or the middle of the limits
+/// where 0 is outside them.
 fn initial_pose(model: &Model) -> DVector<f64> {
-    DVector::from_iterator(
-        model.nv(),
-        model.joints().iter().map(|j| match j.limits {
-            Some(l) if l.enforced && !(l.lower..=l.upper).contains(&0.0) => 0.5 * (l.lower + l.upper),
-            _ => 0.0,
-        }),
-    )
+    let mut q = lagrange::configuration::neutral(model);
+    for (k, joint) in model.joints().iter().enumerate() {
+        if let Some(l) = joint.limits.filter(|l| l.enforced && !(l.lower..=l.upper).contains(&0.0)) {
+            q[model.idx_q(k)] = 0.5 * (l.lower + l.upper);
+        }
+    }
+    q
 }
 
 /// PD gains for a 10 rad/s response of each joint with the others held: kp = m ω²,
@@ -725,14 +720,21 @@ fn simulate(model: &Model) -> Result<(), String> {
     let q0 = initial_pose(model);
     let gains = pd_gains(model, &q0);
     let mut sim = Simulator::new(model.clone(), Integrator::SemiImplicitEuler, 1e-3).map_err(|e| e.to_string())?;
-    let mut state = SimState::at_rest(q0.clone());
+    let at_rest = || SimState::new(q0.clone(), DVector::zeros(model.nv()));
+    let mut state = at_rest();
     for _ in 0..1000 {
         sim.step(&mut state).map_err(|e| format!("zero torque: {e}"))?;
     }
     sim.set_controller(Controller::Pd, &gains).map_err(|e| e.to_string())?;
-    let targets: Vec<Command> = q0.iter().map(|&q| Command::Position { q, qd: 0.0 }).collect();
+    // Targets on the joints with one degree of freedom; a free-flyer takes no torque.
+    let targets: Vec<Command> = (0..model.nv())
+        .map(|k| match model.scalar_q_index(k) {
+            Some(i) => Command::Position { q: q0[i], qd: 0.0 },
+            None => Command::Torque(0.0),
+        })
+        .collect();
     sim.set_commands(&targets).map_err(|e| e.to_string())?;
-    let mut state = SimState::at_rest(q0);
+    let mut state = at_rest();
     for _ in 0..1000 {
         sim.step(&mut state).map_err(|e| format!("PD: {e}"))?;
     }

@@ -17,6 +17,19 @@ pub enum RapierError {
         /// The model's name.
         robot: String,
     },
+    /// A spherical or free-flyer joint: the rapier twin builds joints with one
+    /// degree of freedom.
+    #[error(
+        "robot `{robot}`: joint `{joint}` is a {kind} joint; the rapier twin compares joints with one degree of freedom only"
+    )]
+    NotScalar {
+        /// The model's name.
+        robot: String,
+        /// The joint.
+        joint: String,
+        /// `spherical` or `floating`.
+        kind: &'static str,
+    },
     /// Zero substeps.
     #[error("0 substeps per step; expected at least 1")]
     NoSubsteps,

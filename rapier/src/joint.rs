@@ -25,6 +25,9 @@ pub(crate) fn multibody_joint(joint: &Joint, com_parent: &Vector3<f64>, com_chil
     let locked = match joint.kind {
         JointKind::Revolute | JointKind::Continuous => JointAxesMask::LOCKED_REVOLUTE_AXES,
         JointKind::Prismatic => JointAxesMask::LOCKED_PRISMATIC_AXES,
+        // `RapierRobot::new` refuses models with these.
+        JointKind::Spherical => JointAxesMask::LOCKED_SPHERICAL_AXES,
+        JointKind::FreeFlyer => JointAxesMask::empty(),
     };
     GenericJointBuilder::new(locked)
         .local_frame1(convert::to_pose(&frame1))

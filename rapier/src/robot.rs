@@ -64,6 +64,10 @@ impl RapierRobot {
         if nv == 0 {
             return Err(RapierError::NoJoints { robot: model.name().to_string() });
         }
+        if let Some(joint) = model.joints().iter().find(|j| !j.kind.is_scalar()) {
+            let (robot, joint, kind) = (model.name().to_string(), joint.name.clone(), joint.kind.name());
+            return Err(RapierError::NotScalar { robot, joint, kind });
+        }
         let mut world = PhysicsWorld::new();
         world.gravity = convert::to_vector(&model.gravity());
         world.integration_parameters.dt = convert::to_real(options.dt);
@@ -269,7 +273,8 @@ impl RapierRobot {
                         bodies[self.bodies[parent - 1]].add_torque(convert::to_vector(&-axis), false);
                     }
                 }
-                JointKind::Prismatic => {
+                JointKind::Prismatic | JointKind::Spherical | JointKind::FreeFlyer => {
+                    // Spherical and free-flyer joints are refused by `RapierRobot::new`.
                     bodies[self.bodies[k]].add_force(convert::to_vector(&axis), false);
                     if parent > 0 {
                         // The reaction acts through the same point, the child's centre of mass.

@@ -48,6 +48,7 @@ mod twin;
 
 pub use finding::{CheckReport, Finding, FindingKind, Fix, Severity};
 pub use options::CheckOptions;
+pub(crate) use rebuild::floating as floating_model;
 pub use repair::{Repair, RepairOptions, repair};
 pub use repair_kind::RepairKind;
 

@@ -13,6 +13,20 @@ pub(crate) fn rebuilt(
     inertias: &HashMap<String, SpatialInertia>,
     limits: &HashMap<String, PositionLimits>,
 ) -> Result<Model, BuildError> {
+    builder(model, inertias, limits).build()
+}
+
+/// `model` with its root link floating: a free-flyer [`lagrange::ROOT_JOINT`] from the
+/// world to it, everything else as it was.
+pub(crate) fn floating(model: &Model) -> Result<Model, BuildError> {
+    builder(model, &HashMap::new(), &HashMap::new()).floating_base(true).build()
+}
+
+fn builder(
+    model: &Model,
+    inertias: &HashMap<String, SpatialInertia>,
+    limits: &HashMap<String, PositionLimits>,
+) -> ModelBuilder {
     let mut builder = ModelBuilder::new(model.name());
     builder.gravity(model.gravity());
     let frames = model.frames();
@@ -53,5 +67,5 @@ pub(crate) fn rebuilt(
         };
         builder.add_joint(spec);
     }
-    builder.build()
+    builder
 }

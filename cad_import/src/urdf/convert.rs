@@ -49,6 +49,18 @@ fn warn_inertia_defects(inertial: &RawInertial, report: &mut ImportReport) {
 fn joint_spec(joint: &RawJoint, report: &mut ImportReport) -> JointSpec {
     let mut spec = JointSpec::new(&joint.name, joint.joint_type, &joint.parent, &joint.child, joint.origin, joint.axis);
     spec.dynamics = joint.dynamics;
+    if let JointType::Moving(kind) = joint.joint_type
+        && !kind.is_scalar()
+    {
+        // A floating joint moves freely: urdfdom reads its <limit> and <dynamics>,
+        // Pinocchio ignores them, and so does the model.
+        if joint.limit.is_some() || joint.dynamics != lagrange::JointDynamics::default() {
+            let message = "a floating joint has no limits or friction; its <limit> and <dynamics> are ignored";
+            report.warnings.push(joint.site.warning(WarningKind::IgnoredLimits, message));
+        }
+        spec.dynamics = lagrange::JointDynamics::default();
+        return spec;
+    }
     if let JointType::Moving(kind) = joint.joint_type {
         match &joint.limit {
             Some(limit) => {

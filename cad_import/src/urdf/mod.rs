@@ -1,11 +1,12 @@
 //! The URDF reader.
 //!
-//! Reads links, joints (revolute, continuous, prismatic, fixed), inertials,
+//! Reads links, joints (revolute, continuous, prismatic, fixed, floating: a
+//! [`lagrange::JointKind::FreeFlyer`]), inertials,
 //! `<limit>`, `<dynamics>` (kept in [`lagrange::JointDynamics`]), visuals and
 //! collisions with their materials, robot-level materials and transmissions (a
 //! `<mechanicalReduction>` becomes the joint's [`lagrange::Actuator::gear_ratio`];
 //! URDF has no rotor inertia, so the armature stays 0). `<mimic>` joints are imported as independent joints
-//! with a warning (as Pinocchio does). `floating` and `planar` joints are rejected.
+//! with a warning (as Pinocchio does). `planar` joints are rejected.
 //! Meshes are located (see [`UrdfOptions::package_paths`]) but not loaded.
 //!
 //! Xacro: a file whose name ends in `.xacro` (`robot.urdf.xacro`) or whose root
@@ -21,8 +22,7 @@
 //! warning.
 //!
 //! What urdfdom (the C++ reader of ROS, Pinocchio and Gazebo) reads, this reader
-//! reads, except `planar` and `floating` joints (a located
-//! [`ImportError::UnsupportedJoint`] until the core has them) and values that would
+//! reads, except `planar` joints (a located [`ImportError::UnsupportedJoint`]) and values that would
 //! break the simulation, which are located errors: a negative `<dynamics>`
 //! `damping` or `friction`, a zero `<axis>` on a moving joint, a mesh `scale` with a
 //! zero factor, a NaN or infinite number anywhere. Where urdfdom refuses a file whose

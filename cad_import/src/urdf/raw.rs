@@ -296,7 +296,8 @@ fn read_joint(r: &mut Reader, node: Node) -> Result<RawJoint, ImportError> {
         "continuous" => JointType::Moving(JointKind::Continuous),
         "prismatic" => JointType::Moving(JointKind::Prismatic),
         "fixed" => JointType::Fixed,
-        "floating" | "planar" => {
+        "floating" => JointType::Moving(JointKind::FreeFlyer),
+        "planar" => {
             return Err(ImportError::UnsupportedJoint {
                 location: site.location,
                 element: site.element,
@@ -368,7 +369,7 @@ fn read_axis(r: &mut Reader, joint: Node, joint_type: JointType) -> Result<Vecto
     };
     r.expect_only(node, &["xyz"], &[], &[]);
     let axis = r.vector3(node, "xyz", Vector3::x())?;
-    if joint_type == JointType::Fixed {
+    if !matches!(joint_type, JointType::Moving(kind) if kind.is_scalar()) {
         return Ok(Vector3::x());
     }
     let text = node.attribute("xyz").unwrap_or_default();
