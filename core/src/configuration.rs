@@ -11,7 +11,7 @@
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
 use crate::model::{JointKind, Model, quaternion_of};
-use crate::spatial::{Motion, skew};
+use crate::spatial::skew;
 
 /// The neutral configuration: zero for one-degree-of-freedom joints, the identity
 /// rotation (`w = 1`) and the origin for the others (Pinocchio's `neutral`).
@@ -88,33 +88,79 @@ pub fn difference(model: &Model, q0: &[f64], q1: &[f64], out: &mut [f64]) {
 }
 
 /// `out = dexp⁻¹(u) v`, per joint: the rate of the displacement `u` of
-/// `q(t) = q₀ ⊕ u(t)` when the body velocity is `v` (zero-based: the identity for
+/// `q(t) = q₀ ⊕ u(t)` when the body velocity is `v` (the identity for
 /// one-degree-of-freedom joints). Runge–Kutta–Munthe-Kaas integrators need it to keep
-/// their order on SO(3) and SE(3): `u̇ = v + ½ [u, v] + 1/12 [u, [u, v]] − …`, summed
-/// through the sixth power of `ad_u` (the first term left out is about 1e-6 ‖ad_u‖⁸ |v|).
-/// `out` may alias neither `u` nor `v`.
+/// their order on SO(3) and SE(3): `u̇ = v + ½ [u, v] + 1/12 [u, [u, v]] − …`, here in
+/// closed form (exact for rotation angles |u_ω| < 2π). `out` may alias neither `u`
+/// nor `v`.
 pub fn dexp_inverse(model: &Model, u: &[f64], v: &[f64], out: &mut [f64]) {
+    let vector = |x: &[f64], at: usize| Vector3::from_column_slice(&x[at..at + 3]);
     for (k, joint) in model.joints().iter().enumerate() {
         let iv = model.idx_v(k);
         match joint.kind {
             JointKind::Spherical => {
-                let u = Motion::new(Vector3::from_column_slice(&u[iv..iv + 3]), Vector3::zeros());
-                let v = Motion::new(Vector3::from_column_slice(&v[iv..iv + 3]), Vector3::zeros());
-                out[iv..iv + 3].copy_from_slice(bernoulli_series(&u, &v).angular.as_slice());
+                let rate = RotationRate::new(&vector(u, iv));
+                out[iv..iv + 3].copy_from_slice(rate.apply(&vector(v, iv)).as_slice());
             }
             JointKind::FreeFlyer => {
-                let motion = |x: &[f64]| {
-                    Motion::new(
-                        Vector3::from_column_slice(&x[iv + 3..iv + 6]),
-                        Vector3::from_column_slice(&x[iv..iv + 3]),
-                    )
-                };
-                let rate = bernoulli_series(&motion(u), &motion(v));
-                out[iv..iv + 3].copy_from_slice(rate.linear.as_slice());
-                out[iv + 3..iv + 6].copy_from_slice(rate.angular.as_slice());
+                let (rho, omega) = (vector(u, iv), vector(u, iv + 3));
+                let (v_linear, v_angular) = (vector(v, iv), vector(v, iv + 3));
+                let rate = RotationRate::new(&omega);
+                let linear = rate.apply(&v_linear) + rate.coupling(&rho, &v_angular);
+                out[iv..iv + 3].copy_from_slice(linear.as_slice());
+                out[iv + 3..iv + 6].copy_from_slice(rate.apply(&v_angular).as_slice());
             }
             _ => out[iv] = v[iv],
         }
+    }
+}
+
+/// SO(3)'s `dexp⁻¹` at the rotation vector ω, `I + ½ ω̂ + c(θ) ω̂²` with
+/// `c = (1 − (θ/2) cot(θ/2))/θ²`, and its derivative along ω (the SE(3) coupling):
+/// `ad_u` of SE(3) is block-triangular, `[[ω̂, 0], [ρ̂, ω̂]]`, so its lower block is
+/// the derivative of the SO(3) function in the direction ρ.
+struct RotationRate {
+    omega: Vector3<f64>,
+    /// `c(θ)`.
+    c: f64,
+    /// `c′(θ)/θ`.
+    c_prime_over_theta: f64,
+}
+
+impl RotationRate {
+    fn new(omega: &Vector3<f64>) -> Self {
+        let theta2 = omega.norm_squared();
+        let (c, c_prime_over_theta) = if theta2 < 1e-2 {
+            // Taylor series: the closed forms cancel catastrophically at small angles.
+            let t4 = theta2 * theta2;
+            (
+                1.0 / 12.0 + theta2 / 720.0 + t4 / 30240.0 + t4 * theta2 / 1209600.0,
+                1.0 / 360.0 + theta2 / 7560.0 + t4 / 201600.0,
+            )
+        } else {
+            let theta = theta2.sqrt();
+            let cot = 1.0 / (0.5 * theta).tan();
+            let csc2 = 1.0 + cot * cot;
+            let c = 1.0 / theta2 - cot / (2.0 * theta);
+            let c_prime = -2.0 / (theta2 * theta) + cot / (2.0 * theta2) + csc2 / (4.0 * theta);
+            (c, c_prime / theta)
+        };
+        Self { omega: *omega, c, c_prime_over_theta }
+    }
+
+    /// `(I + ½ ω̂ + c ω̂²) x`.
+    fn apply(&self, x: &Vector3<f64>) -> Vector3<f64> {
+        let w = &self.omega;
+        x + w.cross(x) * 0.5 + w.cross(&w.cross(x)) * self.c
+    }
+
+    /// The derivative of [`Self::apply`] along ω in the direction ρ, applied to x:
+    /// `½ ρ̂ x + c (ω̂ ρ̂ + ρ̂ ω̂) x + (c′/θ)(ω · ρ) ω̂² x`.
+    fn coupling(&self, rho: &Vector3<f64>, x: &Vector3<f64>) -> Vector3<f64> {
+        let w = &self.omega;
+        rho.cross(x) * 0.5
+            + (w.cross(&rho.cross(x)) + rho.cross(&w.cross(x))) * self.c
+            + w.cross(&w.cross(x)) * (self.c_prime_over_theta * w.dot(rho))
     }
 }
 
@@ -125,20 +171,6 @@ pub(crate) fn quaternion_range(kind: JointKind, iq: usize) -> Option<std::ops::R
         JointKind::FreeFlyer => Some(iq + 3..iq + 7),
         _ => None,
     }
-}
-
-/// Σₖ Bₖ/k! ad_uᵏ v for ad_{−u}, k ≤ 6 (Bernoulli numbers 1, −½, 1/6, 0, −1/30, 0, 1/42).
-fn bernoulli_series(u: &Motion, v: &Motion) -> Motion {
-    const COEFFICIENTS: [f64; 7] = [1.0, 0.5, 1.0 / 12.0, 0.0, -1.0 / 720.0, 0.0, 1.0 / 30240.0];
-    let mut term = *v;
-    let mut sum = *v;
-    for c in &COEFFICIENTS[1..] {
-        term = u.cross(&term);
-        if *c != 0.0 {
-            sum = sum + term.scale(*c);
-        }
-    }
-    sum
 }
 
 /// The rotation `exp(ω̂)` of the rotation vector `omega` \[rad\].

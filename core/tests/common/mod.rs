@@ -35,8 +35,19 @@ pub fn random_inertia(rng: &mut ChaCha8Rng) -> SpatialInertia {
 /// only a chain), random placements and inertias, and geared rotors on about half
 /// the joints.
 pub fn random_tree(seed: u64, n_moving: usize) -> Model {
+    tree(seed, n_moving, false)
+}
+
+/// A random tree as [`random_tree`] whose root link floats (a free-flyer), with about
+/// one joint in five spherical (unactuated).
+pub fn random_floating_tree(seed: u64, n_moving: usize) -> Model {
+    tree(seed, n_moving, true)
+}
+
+fn tree(seed: u64, n_moving: usize, floating: bool) -> Model {
     let mut rng = rng(seed);
     let mut b = ModelBuilder::new(format!("random_{seed}_{n_moving}"));
+    b.floating_base(floating);
     b.gravity(Vector3::new(0.3, -0.5, -9.81));
     b.add_link("link0", random_inertia(&mut rng));
     let mut links = 1;
@@ -45,6 +56,7 @@ pub fn random_tree(seed: u64, n_moving: usize) -> Model {
         let parent = rng.random_range(0..links);
         let fixed = rng.random_bool(0.2);
         let kind = match rng.random_range(0..4) {
+            _ if floating && rng.random_bool(0.2) => JointKind::Spherical,
             0 | 1 => JointKind::Revolute,
             2 => JointKind::Continuous,
             _ => JointKind::Prismatic,
@@ -60,7 +72,7 @@ pub fn random_tree(seed: u64, n_moving: usize) -> Model {
         let joint_type = if fixed { JointType::Fixed } else { JointType::Moving(kind) };
         let mut spec =
             JointSpec::new(format!("joint{links}"), joint_type, format!("link{parent}"), name, placement, axis);
-        if rng.random_bool(0.5) {
+        if rng.random_bool(0.5) && kind.is_scalar() {
             // A geared rotor: armature r² I_m on D's diagonal.
             spec.actuator = Actuator {
                 gear_ratio: rng.random_range(-80.0..80.0),
@@ -75,6 +87,33 @@ pub fn random_tree(seed: u64, n_moving: usize) -> Model {
         }
     }
     b.build().expect("random trees are valid")
+}
+
+/// A random configuration: one-degree-of-freedom joints in [−scale, scale], a
+/// free-flyer's origin in [−scale, scale]³, rotations uniform (normalised Gaussian
+/// quaternions).
+pub fn random_configuration(rng: &mut ChaCha8Rng, model: &Model, scale: f64) -> DVector<f64> {
+    let mut q = DVector::from_fn(model.nq(), |_, _| rng.random_range(-scale..scale));
+    for (k, joint) in model.joints().iter().enumerate() {
+        let iq = model.idx_q(k);
+        let start = match joint.kind {
+            JointKind::Spherical => iq,
+            JointKind::FreeFlyer => iq + 3,
+            _ => continue,
+        };
+        let quaternion: Vec<f64> = (0..4).map(|_| gaussian(rng)).collect();
+        let norm = quaternion.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for (i, x) in quaternion.iter().enumerate() {
+            q[start + i] = x / norm;
+        }
+    }
+    q
+}
+
+/// A standard normal sample (Box–Muller).
+fn gaussian(rng: &mut ChaCha8Rng) -> f64 {
+    let (u, v): (f64, f64) = (rng.random_range(1e-12..1.0), rng.random_range(0.0..1.0));
+    (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
 }
 
 /// A random joint vector with entries in [−scale, scale].
