@@ -39,7 +39,11 @@ struct State {
 #[derive(Serialize)]
 struct Output {
     model: String,
+    /// nv.
     dof: usize,
+    nq: usize,
+    nv: usize,
+    /// The joints after the free-flyer's block, in the order of the vectors.
     joint_names: Vec<String>,
     gravity: [f64; 3],
     results: Vec<StateResult>,
@@ -95,6 +99,24 @@ pub enum EvalError {
         /// The model's joint names.
         model_joints: Vec<String>,
     },
+    /// A quaternion of `q` is not of unit length.
+    #[error(
+        "{path}: states[{state}].q: the quaternion of joint `{joint}` (entries {first}–{last}, [qx, qy, qz, qw]) has norm {norm}; expected a unit quaternion"
+    )]
+    Quaternion {
+        /// The file.
+        path: String,
+        /// Index of the state.
+        state: usize,
+        /// The joint.
+        joint: String,
+        /// 0-based index of its first entry in the file's `q`.
+        first: usize,
+        /// 0-based index of its last entry.
+        last: usize,
+        /// Its norm.
+        norm: f64,
+    },
     /// A vector has the wrong length.
     #[error("{path}: states[{state}].{field} {problem}")]
     Vector {
@@ -136,23 +158,28 @@ pub fn run(
         message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
     })?;
     warn_ignored(&file, &path);
-    let order = joint_order(model, file.joint_names.as_deref(), &path)?;
+    let order = Order::new(model, joint_order(model, file.joint_names.as_deref(), &path)?);
     let mut data = Data::new(model);
     let mut results = Vec::with_capacity(file.states.len());
     for (index, state) in file.states.iter().enumerate() {
-        let vector =
-            |field: &'static str, values: &Option<Vec<f64>>| to_model_order(values, &order, &path, index, field);
-        let q = vector("q", &state.q)?;
+        let vector = |field: &'static str, values: &Option<Vec<f64>>| {
+            to_model_order(values, &order.v, DVector::zeros(model.nv()), &path, index, field)
+        };
+        let neutral = lagrange::configuration::neutral(model);
+        let q = to_model_order(&state.q, &order.q, neutral, &path, index, "q")?;
+        check_quaternions(model, &order, &q, &path, index)?;
         let qd = vector("qd", &state.qd)?;
         let qdd = vector("qdd", &state.qdd)?;
         let tau = vector("tau", &state.tau)?;
-        results.push(evaluate(model, &mut data, &order, &q, &qd, &qdd, &tau, urdf_dynamics));
+        results.push(evaluate(model, &mut data, &order.v, &q, &qd, &qdd, &tau, urdf_dynamics));
     }
     let g = model.gravity();
     let output = Output {
         model: loaded.name.clone(),
         dof: model.nv(),
-        joint_names: order.iter().map(|&k| model.joints()[k].name.clone()).collect(),
+        nq: model.nq(),
+        nv: model.nv(),
+        joint_names: order.joints.iter().map(|&k| model.joints()[k].name.clone()).collect(),
         gravity: [g.x, g.y, g.z],
         results,
     };
@@ -187,51 +214,113 @@ fn read_states(path: &Path) -> std::io::Result<String> {
     }
 }
 
-/// `order[k]` is the model's joint index of the file's k-th joint.
+/// The joints the file's `joint_names` lists: every joint but a free-flyer root,
+/// whose block always comes first.
+fn listed_joints(model: &Model) -> std::ops::Range<usize> {
+    usize::from(model.has_floating_base())..model.n_joints()
+}
+
+/// The model's joint indices in the file's order (`joint_names`, else the model's),
+/// without the free-flyer root.
 fn joint_order(model: &Model, names: Option<&[String]>, path: &str) -> Result<Vec<usize>, EvalError> {
+    let listed = listed_joints(model);
     let Some(names) = names else {
-        return Ok((0..model.nv()).collect());
+        return Ok(listed.collect());
     };
-    let model_joints = || model.joints().iter().map(|j| j.name.clone()).collect();
+    let model_joints = || listed_joints(model).map(|k| model.joints()[k].name.clone()).collect();
     let problem =
         |problem: String| EvalError::JointNames { path: path.to_string(), problem, model_joints: model_joints() };
     let mut order = Vec::with_capacity(names.len());
     for name in names {
         let index = model
             .joint_index(name)
-            .ok_or_else(|| problem(format!("names `{name}`, which is not a moving joint of the model")))?;
+            .filter(|k| listed.contains(k))
+            .ok_or_else(|| problem(format!("names `{name}`, which is not a moving joint of the model after the root")))?;
         if order.contains(&index) {
             return Err(problem(format!("names `{name}` twice")));
         }
         order.push(index);
     }
-    if order.len() != model.nv() {
+    if order.len() != listed.len() {
         let missing: Vec<String> =
-            (0..model.nv()).filter(|k| !order.contains(k)).map(|k| model.joints()[k].name.clone()).collect();
+            listed.filter(|k| !order.contains(k)).map(|k| model.joints()[k].name.clone()).collect();
         return Err(problem(format!("lacks {}", missing.join(", "))));
     }
     Ok(order)
 }
 
+/// The file's layout: the free-flyer root's block first (7 q, 6 v), then each joint of
+/// `joints` with its own entries (1, or 4 q and 3 v for a spherical joint).
+struct Order {
+    /// Model joint indices after the root, in the file's order.
+    joints: Vec<usize>,
+    /// `v[k]`: the model's index of the file's k-th velocity entry.
+    v: Vec<usize>,
+    /// `q[k]`: the model's index of the file's k-th configuration entry.
+    q: Vec<usize>,
+}
+
+impl Order {
+    fn new(model: &Model, joints: Vec<usize>) -> Self {
+        let root = listed_joints(model).start;
+        let (mut v, mut q) = (Vec::with_capacity(model.nv()), Vec::with_capacity(model.nq()));
+        for k in (0..root).chain(joints.iter().copied()) {
+            let kind = model.joints()[k].kind;
+            v.extend(model.idx_v(k)..model.idx_v(k) + kind.nv());
+            q.extend(model.idx_q(k)..model.idx_q(k) + kind.nq());
+        }
+        Self { joints, v, q }
+    }
+}
+
+/// The file's `values` in the model's order (`map`, see [`Order`]); `default` when absent.
 fn to_model_order(
     values: &Option<Vec<f64>>,
-    order: &[usize],
+    map: &[usize],
+    default: DVector<f64>,
     path: &str,
     state: usize,
     field: &'static str,
 ) -> Result<DVector<f64>, EvalError> {
-    let mut v = DVector::zeros(order.len());
     let Some(values) = values else {
-        return Ok(v);
+        return Ok(default);
     };
+    let mut v = default;
     let error = |problem: String| EvalError::Vector { path: path.to_string(), state, field, problem };
-    if values.len() != order.len() {
-        return Err(error(format!("has {} entries, expected {} (one per joint)", values.len(), order.len())));
+    if values.len() != map.len() {
+        let per = if field == "q" { "configuration coordinates" } else { "degrees of freedom" };
+        return Err(error(format!("has {} entries, expected {} ({per})", values.len(), map.len())));
     }
-    for (k, &model_index) in order.iter().enumerate() {
+    for (k, &model_index) in map.iter().enumerate() {
         v[model_index] = values[k];
     }
     Ok(v)
+}
+
+/// Every quaternion of `q` has unit length within 1e-6 (the algorithms normalise
+/// what is left).
+fn check_quaternions(model: &Model, order: &Order, q: &DVector<f64>, path: &str, state: usize) -> Result<(), EvalError> {
+    for (k, joint) in model.joints().iter().enumerate() {
+        let iq = model.idx_q(k);
+        let range = match joint.kind {
+            lagrange::JointKind::Spherical => iq..iq + 4,
+            lagrange::JointKind::FreeFlyer => iq + 3..iq + 7,
+            _ => continue,
+        };
+        let norm = q.rows(range.start, 4).norm();
+        if (norm - 1.0).abs() > 1e-6 {
+            let first = order.q.iter().position(|&i| i == range.start).unwrap_or(range.start);
+            return Err(EvalError::Quaternion {
+                path: path.to_string(),
+                state,
+                joint: joint.name.clone(),
+                first,
+                last: first + 3,
+                norm,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Every quantity of the contract at one state. Friction (the actuators', and the
@@ -275,7 +364,7 @@ fn evaluate(
 fn friction(model: &Model, qd: &DVector<f64>, urdf_dynamics: bool) -> DVector<f64> {
     DVector::from_iterator(
         model.nv(),
-        model.joints().iter().zip(qd.iter()).map(|(joint, &v)| {
+        (0..model.nv()).map(|k| (model.dof_joint(k), qd[k])).map(|(joint, v)| {
             let declared = if urdf_dynamics {
                 let sign = if v > 0.0 {
                     1.0

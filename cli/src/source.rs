@@ -18,6 +18,11 @@ pub struct LoadArgs {
     /// and the package paths; by default they are reported and not read.
     #[arg(long)]
     pub allow_outside_paths: bool,
+    /// Let the root link float: a free-flyer `root_joint` joins it to the world
+    /// (Pinocchio's `JointModelFreeFlyer`; q gains [x y z qx qy qz qw] and q̇
+    /// [vx vy vz wx wy wz] first, in the root link's axes).
+    #[arg(long)]
+    pub floating_base: bool,
 }
 
 impl LoadArgs {
@@ -49,6 +54,9 @@ pub enum SourceError {
     /// The repaired model could not be built.
     #[error("the repaired model cannot be built: {0}")]
     Repair(Box<lagrange::BuildError>),
+    /// The model with a floating base could not be built.
+    #[error("the floating-base model cannot be built: {0}")]
+    Floating(Box<lagrange::BuildError>),
     /// An output file could not be written.
     #[error("{}: cannot write the file: {source}", path.display())]
     Write {
@@ -73,9 +81,13 @@ fn list(names: &[&str]) -> String {
 /// (told by its contents) or `builtin:NAME`. The caller shows the warnings.
 pub fn load(path: &Path, args: &LoadArgs) -> Result<Description, SourceError> {
     let text = path.to_string_lossy();
-    if let Some(name) = text.strip_prefix("builtin:") {
-        return Description::builtin(name)
-            .ok_or_else(|| SourceError::UnknownBuiltin { name: name.to_string(), names: lagrange::robots::names() });
+    let description = match text.strip_prefix("builtin:") {
+        Some(name) => Description::builtin(name)
+            .ok_or_else(|| SourceError::UnknownBuiltin { name: name.to_string(), names: lagrange::robots::names() })?,
+        None => lagrange_cad::load(path, &args.urdf_options())?,
+    };
+    if !args.floating_base {
+        return Ok(description);
     }
-    Ok(lagrange_cad::load(path, &args.urdf_options())?)
+    description.with_floating_base().map_err(|e| SourceError::Floating(Box::new(e)))
 }

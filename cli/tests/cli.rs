@@ -7,13 +7,23 @@ use serde_json::Value;
 
 /// `eval` with the reference file's own states and joint order equals Pinocchio.
 fn eval_matches(urdf: &str, json: &str) {
+    eval_matches_with(urdf, json, &[]);
+}
+
+/// `lagrange eval URDF --states JSON EXTRA…` reproduces the reference's outputs.
+fn eval_matches_with(urdf: &str, json: &str, extra: &[&str]) {
     let expected: Value = serde_json::from_str(&std::fs::read_to_string(reference(json)).unwrap()).unwrap();
-    let out =
-        lagrange(&["eval", reference(urdf).to_str().unwrap(), "--states", reference(json).to_str().unwrap()], None);
+    let (urdf, states) = (reference(urdf), reference(json));
+    let mut args = vec!["eval", urdf.to_str().unwrap(), "--states", states.to_str().unwrap()];
+    args.extend(extra);
+    let out = lagrange(&args, None);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let got: Value = serde_json::from_slice(&out.stdout).expect("stdout is only JSON");
     assert_eq!(got["joint_names"], expected["joint_names"]);
-    assert_eq!(got["dof"].as_u64().unwrap() as usize, expected["joint_names"].as_array().unwrap().len());
+    let n_joints = expected["joint_names"].as_array().unwrap().len() as u64;
+    let nv = expected["nv"].as_u64().unwrap_or(n_joints);
+    assert_eq!((&got["dof"], &got["nv"]), (&Value::from(nv), &Value::from(nv)));
+    assert_eq!(got["nq"], expected["nq"].as_u64().map_or(Value::from(nv), Value::from));
     for (s, want) in expected["states"].as_array().unwrap().iter().enumerate() {
         let result = &got["results"][s];
         for key in
@@ -49,6 +59,38 @@ fn eval_double_pendulum_with_damping_and_zero_width_limits_matches_pinocchio() {
 #[test]
 fn eval_baxter_tree_matches_pinocchio() {
     eval_matches("baxter.urdf", "pinocchio_baxter.json");
+}
+
+#[test]
+fn eval_floating_base_quadruped_matches_pinocchio_free_flyer() {
+    eval_matches_with("solo12.urdf", "pinocchio_solo12_floating.json", &["--floating-base"]);
+}
+
+#[test]
+fn eval_floating_base_humanoid_matches_pinocchio_free_flyer() {
+    eval_matches_with("g1_29dof_rev_1_0.urdf", "pinocchio_g1_29dof_floating.json", &["--floating-base"]);
+}
+
+#[test]
+fn eval_floating_base_refuses_a_quaternion_that_is_not_unit_and_a_short_q() {
+    let urdf = reference("solo12.urdf");
+    let run = |states: &str| lagrange(&["eval", urdf.to_str().unwrap(), "--floating-base", "--states", "-"], Some(states));
+    let q = |quaternion: &str| format!("[0, 0, 0.3, {quaternion}, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]");
+    let out = run(&format!(r#"{{"states": [{{"q": {}}}]}}"#, q("0, 0, 0, 2")));
+    assert!(!out.status.success());
+    assert_eq!(
+        text(&out.stderr).lines().last().unwrap(),
+        "error: -: states[0].q: the quaternion of joint `root_joint` (entries 3–6, [qx, qy, qz, qw]) has norm 2; expected a unit quaternion"
+    );
+    let out = run(r#"{"states": [{"q": [0, 0, 0]}]}"#);
+    assert!(text(&out.stderr).contains("states[0].q has 3 entries, expected 19 (configuration coordinates)"));
+    // Without q, the configuration is neutral: the root at the origin, axes aligned.
+    let out = run(r#"{"states": [{}]}"#);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let got: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!((got["nq"].as_u64(), got["nv"].as_u64(), got["dof"].as_u64()), (Some(19), Some(18), Some(18)));
+    assert_eq!(got["results"][0]["mass_matrix"].as_array().unwrap().len(), 18);
+    assert_eq!(got["joint_names"][0], "FL_HAA");
 }
 
 #[test]
@@ -100,7 +142,7 @@ fn eval_reports_bad_states_files() {
     let urdf = urdf.to_str().unwrap();
     let cases = [
         ("{\"states\": [\n  {\"q\": [1, 2,]}]}", "-:2:15: trailing comma"),
-        (r#"{"states": [{"q": [1, 2]}]}"#, "states[0].q has 2 entries, expected 6 (one per joint)"),
+        (r#"{"states": [{"q": [1, 2]}]}"#, "states[0].q has 2 entries, expected 6 (configuration coordinates)"),
         (
             r#"{"joint_names": ["elbow"], "states": []}"#,
             "joint_names names `elbow`, which is not a moving joint of the model",
