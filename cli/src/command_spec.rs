@@ -41,11 +41,25 @@ pub struct CommandSchedule {
 /// One column of a command CSV.
 #[derive(Clone, Debug)]
 struct Series {
-    /// Joint index.
+    /// Velocity index of the joint.
     joint: usize,
     kind: Kind,
     /// (\[s\], value) samples, times increasing.
     samples: Vec<(f64, f64)>,
+}
+
+/// The velocity index of the joint called `name`, which must have one degree of freedom.
+fn joint_dof(model: &Model, name: &str) -> Result<usize, String> {
+    let k = model.joint_index(name.trim()).ok_or_else(|| format!("no joint `{}`", name.trim()))?;
+    let joint = &model.joints()[k];
+    if !joint.kind.is_scalar() {
+        return Err(format!(
+            "joint `{}` is a {} joint; commands drive joints with one degree of freedom",
+            joint.name,
+            joint.kind.name()
+        ));
+    }
+    Ok(model.idx_v(k))
 }
 
 /// The kind of a command, before it has a value.
@@ -103,10 +117,7 @@ impl CommandSchedule {
     fn parse_constant(&mut self, model: &Model, spec: &str) -> Result<(), CommandError> {
         let error = |problem: String| CommandError::Syntax { spec: spec.to_string(), problem };
         let (joint, rest) = match spec.split_once('=') {
-            Some((joint, rest)) => {
-                let k = model.joint_index(joint.trim()).ok_or_else(|| error(format!("no joint `{joint}`")))?;
-                (Some(k), rest)
-            }
+            Some((joint, rest)) => (Some(joint_dof(model, joint).map_err(error)?), rest),
             None => (None, spec),
         };
         let (kind, values) = rest.split_once(':').ok_or_else(|| error("no `:` after the kind".into()))?;
@@ -115,16 +126,18 @@ impl CommandSchedule {
             .split(',')
             .map(|v| v.trim().parse::<f64>().map_err(|_| error(format!("`{v}` is not a number"))))
             .collect::<Result<_, _>>()?;
+        // "Every joint": those with one degree of freedom (a floating base is not driven).
+        let dofs: Vec<usize> = (0..model.nv()).filter(|&k| model.scalar_q_index(k).is_some()).collect();
         match (joint, values.len()) {
             (Some(k), 1) => self.constant[k] = kind.with(values[0]),
             (Some(_), n) => return Err(error(format!("{n} values for one joint"))),
-            (None, 1) => self.constant.iter_mut().for_each(|c| *c = kind.with(values[0])),
-            (None, n) if n == model.nv() => {
-                for (c, v) in self.constant.iter_mut().zip(values) {
-                    *c = kind.with(v);
+            (None, 1) => dofs.iter().for_each(|&k| self.constant[k] = kind.with(values[0])),
+            (None, n) if n == dofs.len() => {
+                for (&k, v) in dofs.iter().zip(values) {
+                    self.constant[k] = kind.with(v);
                 }
             }
-            (None, n) => return Err(error(format!("{n} values for {} joints", model.nv()))),
+            (None, n) => return Err(error(format!("{n} values for {} joints", dofs.len()))),
         }
         Ok(())
     }
@@ -149,9 +162,7 @@ impl CommandSchedule {
                 .split_once(':')
                 .ok_or_else(|| error(1, format!("column `{name}`: expected KIND:JOINT, e.g. voltage:joint1")))?;
             let kind = Kind::parse(kind).ok_or_else(|| error(1, format!("column `{name}`: unknown kind `{kind}`")))?;
-            let k = model
-                .joint_index(joint.trim())
-                .ok_or_else(|| error(1, format!("column `{name}`: no joint `{joint}`")))?;
+            let k = joint_dof(model, joint).map_err(|problem| error(1, format!("column `{name}`: {problem}")))?;
             columns.push(Series { joint: k, kind, samples: Vec::new() });
         }
         let mut last_time = f64::NEG_INFINITY;

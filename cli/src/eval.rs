@@ -232,10 +232,9 @@ fn joint_order(model: &Model, names: Option<&[String]>, path: &str) -> Result<Ve
         |problem: String| EvalError::JointNames { path: path.to_string(), problem, model_joints: model_joints() };
     let mut order = Vec::with_capacity(names.len());
     for name in names {
-        let index = model
-            .joint_index(name)
-            .filter(|k| listed.contains(k))
-            .ok_or_else(|| problem(format!("names `{name}`, which is not a moving joint of the model after the root")))?;
+        let index = model.joint_index(name).filter(|k| listed.contains(k)).ok_or_else(|| {
+            problem(format!("names `{name}`, which is not a moving joint of the model after the root"))
+        })?;
         if order.contains(&index) {
             return Err(problem(format!("names `{name}` twice")));
         }
@@ -299,7 +298,13 @@ fn to_model_order(
 
 /// Every quaternion of `q` has unit length within 1e-6 (the algorithms normalise
 /// what is left).
-fn check_quaternions(model: &Model, order: &Order, q: &DVector<f64>, path: &str, state: usize) -> Result<(), EvalError> {
+fn check_quaternions(
+    model: &Model,
+    order: &Order,
+    q: &DVector<f64>,
+    path: &str,
+    state: usize,
+) -> Result<(), EvalError> {
     for (k, joint) in model.joints().iter().enumerate() {
         let iq = model.idx_q(k);
         let range = match joint.kind {

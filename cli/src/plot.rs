@@ -22,23 +22,25 @@ pub struct PlotError {
 pub fn draw(trajectory: &Trajectory, name: &str, path: &Path) -> Result<(), PlotError> {
     let fail = |e: &dyn std::fmt::Display| PlotError { path: path.display().to_string(), message: e.to_string() };
     crate::font::register();
-    let mut panels: Vec<(&str, Vec<Vec<f64>>)> = vec![
-        ("joint position [rad or m]", columns(&trajectory.q)),
-        ("joint velocity [rad/s or m/s]", columns(&trajectory.qd)),
+    let (q, v) = (&trajectory.q_names, &trajectory.v_names);
+    let mut panels: Vec<(&str, Vec<Vec<f64>>, &[String])> = vec![
+        ("joint position [rad or m]", columns(&trajectory.q), q),
+        ("joint velocity [rad/s or m/s]", columns(&trajectory.qd), v),
     ];
     if trajectory.has_motors {
-        panels.push(("motor current [A]", columns(&trajectory.current)));
+        panels.push(("motor current [A]", columns(&trajectory.current), v));
     } else {
-        panels.push(("actuator torque [N m or N]", columns(&trajectory.tau)));
+        panels.push(("actuator torque [N m or N]", columns(&trajectory.tau), v));
     }
-    panels.push(("mechanical energy K + P [J]", vec![trajectory.mechanical_energy.clone()]));
+    let energy = ["K + P".to_string()];
+    panels.push(("mechanical energy K + P [J]", vec![trajectory.mechanical_energy.clone()], &energy));
     let height = 300 * panels.len() as u32 + 40;
     let root = BitMapBackend::new(path, (1000, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let root = root.titled(&format!("{name}: simulation"), ("sans-serif", 26)).map_err(|e| fail(&e))?;
     let areas = root.split_evenly((panels.len(), 1));
     let t_end = trajectory.time.last().copied().unwrap_or(1.0).max(1e-9);
-    for (area, (label, series)) in areas.iter().zip(&panels) {
+    for (area, (label, series, names)) in areas.iter().zip(&panels) {
         let (lo, hi) = range(series);
         let mut chart = ChartBuilder::on(area)
             .margin(12)
@@ -50,11 +52,7 @@ pub fn draw(trajectory: &Trajectory, name: &str, path: &Path) -> Result<(), Plot
         chart.configure_mesh().x_desc("time [s]").label_style(("sans-serif", 14)).draw().map_err(|e| fail(&e))?;
         for (j, values) in series.iter().enumerate() {
             let color = Palette99::pick(j).to_rgba();
-            let name = if series.len() == 1 && *label == "mechanical energy K + P [J]" {
-                "K + P".to_string()
-            } else {
-                trajectory.joints.get(j).cloned().unwrap_or_default()
-            };
+            let name = names.get(j).cloned().unwrap_or_default();
             chart
                 .draw_series(LineSeries::new(
                     trajectory.time.iter().copied().zip(values.iter().copied()),

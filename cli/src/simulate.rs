@@ -178,7 +178,7 @@ fn progress_bar(steps: u64) -> ProgressBar {
 
 /// The initial state from `--initial`, or the model's default.
 fn initial_state(loaded: &Description, specs: &[String]) -> Result<SimState, SimulateError> {
-    let n = loaded.model().nv();
+    let (nq, nv) = (loaded.model().nq(), loaded.model().nv());
     let mut q = loaded.initial_q.clone();
     let mut qd = loaded.initial_qd.clone();
     for spec in specs {
@@ -188,13 +188,20 @@ fn initial_state(loaded: &Description, specs: &[String]) -> Result<SimState, Sim
                 .split(',')
                 .map(|v| v.trim().parse::<f64>().map_err(|_| error(format!("`{v}` is not a number"))))
                 .collect::<Result<_, _>>()?;
-            if values.len() != n {
-                return Err(error(format!("{} values, the model has {n} joints", values.len())));
-            }
-            match name.trim() {
-                "q" => q = DVector::from_vec(values),
-                "qd" => qd = DVector::from_vec(values),
+            let (expected, what) = match name.trim() {
+                "q" => (nq, "configuration coordinates"),
+                "qd" => (nv, "degrees of freedom"),
                 other => return Err(error(format!("`{other}` is neither q nor qd"))),
+            };
+            if values.len() != expected {
+                return Err(error(format!("{} values, the model has {expected} {what}", values.len())));
+            }
+            let mut values = DVector::from_vec(values);
+            if name.trim() == "q" {
+                lagrange::configuration::normalize(loaded.model(), values.as_mut_slice());
+                q = values;
+            } else {
+                qd = values;
             }
         } else {
             let pose = loaded.poses.iter().find(|(name, _)| name == spec.trim()).ok_or_else(|| {
@@ -207,9 +214,7 @@ fn initial_state(loaded: &Description, specs: &[String]) -> Result<SimState, Sim
             q = pose.1.clone();
         }
     }
-    let mut state = SimState::at_rest(q);
-    state.qd = qd;
-    Ok(state)
+    Ok(SimState::new(q, qd))
 }
 
 /// A few lines on stderr: where the robot ended and where its energy went.

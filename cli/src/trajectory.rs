@@ -5,8 +5,11 @@ use lagrange::simulate::{SimState, Simulator};
 /// Samples of a run, one row per output step (and the initial state).
 #[derive(Clone, Debug, Default)]
 pub struct Trajectory {
-    /// Joint names, in joint order.
-    pub joints: Vec<String>,
+    /// Names of the configuration coordinates (the joints', and `J.x … J.qw` for
+    /// free-flyers and spherical joints; [`lagrange::Model::configuration_names`]).
+    pub q_names: Vec<String>,
+    /// Names of the velocity coordinates ([`lagrange::Model::velocity_names`]).
+    pub v_names: Vec<String>,
     /// \[s\]
     pub time: Vec<f64>,
     /// [rad or m] per sample, per joint.
@@ -27,7 +30,8 @@ impl Trajectory {
     /// An empty trajectory for the simulator's robot.
     pub fn new(sim: &Simulator) -> Self {
         Self {
-            joints: sim.model().joints().iter().map(|j| j.name.clone()).collect(),
+            q_names: sim.model().configuration_names(),
+            v_names: sim.model().velocity_names(),
             has_motors: sim.actuators().iter().any(|a| a.motor.is_some()),
             ..Self::default()
         }
@@ -44,12 +48,15 @@ impl Trajectory {
         self.mechanical_energy.push(sim.mechanical_energy(state));
     }
 
-    /// The CSV text: `time` then `q:`, `qd:`, `tau:` (and `current:`) per joint, then
-    /// `energy`.
+    /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:` (and
+    /// `current:`) per velocity coordinate, then `energy`.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("time");
-        for prefix in ["q", "qd", "tau"].iter().chain(if self.has_motors { &["current"][..] } else { &[] }) {
-            for j in &self.joints {
+        for j in &self.q_names {
+            out.push_str(&format!(",q:{j}"));
+        }
+        for prefix in ["qd", "tau"].iter().chain(if self.has_motors { &["current"][..] } else { &[] }) {
+            for j in &self.v_names {
                 out.push_str(&format!(",{prefix}:{j}"));
             }
         }

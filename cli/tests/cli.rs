@@ -74,7 +74,8 @@ fn eval_floating_base_humanoid_matches_pinocchio_free_flyer() {
 #[test]
 fn eval_floating_base_refuses_a_quaternion_that_is_not_unit_and_a_short_q() {
     let urdf = reference("solo12.urdf");
-    let run = |states: &str| lagrange(&["eval", urdf.to_str().unwrap(), "--floating-base", "--states", "-"], Some(states));
+    let run =
+        |states: &str| lagrange(&["eval", urdf.to_str().unwrap(), "--floating-base", "--states", "-"], Some(states));
     let q = |quaternion: &str| format!("[0, 0, 0.3, {quaternion}, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]");
     let out = run(&format!(r#"{{"states": [{{"q": {}}}]}}"#, q("0, 0, 0, 2")));
     assert!(!out.status.success());

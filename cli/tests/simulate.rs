@@ -124,7 +124,7 @@ fn bad_arguments_get_clear_errors() {
         (&["simulate", "builtin:puma560", "--command", "push:1"], "unknown kind `push`"),
         (&["simulate", "builtin:puma560", "--command", "torque:1,2"], "2 values for 6 joints"),
         (&["simulate", "builtin:puma560", "--initial", "qx"], "the model's poses are qz, qr, qn, qs"),
-        (&["simulate", "builtin:puma560", "--initial", "q=1,2"], "2 values, the model has 6 joints"),
+        (&["simulate", "builtin:puma560", "--initial", "q=1,2"], "2 values, the model has 6 configuration coordinates"),
     ];
     for (args, expected) in cases {
         let out = lagrange(args, None);
@@ -150,5 +150,50 @@ fn a_description_without_moving_joints_is_inspected_but_has_nothing_to_simulate(
         text(&simulate.stderr).contains("has no moving joint: there is nothing to move"),
         "{}",
         text(&simulate.stderr)
+    );
+}
+
+#[test]
+fn a_floating_quadruped_falls_freely_with_its_base_in_the_csv() {
+    let dir = scratch_dir("solo");
+    let (csv, png) = (dir.join("solo.csv"), dir.join("solo.png"));
+    let urdf = reference("solo12.urdf");
+    let args = [
+        "simulate",
+        urdf.to_str().unwrap(),
+        "--floating-base",
+        "--duration",
+        "0.5",
+        "--initial",
+        "qd=0,0,0,0,0,1,0,0,0,0,0,0,0,0,0,0,0,0",
+    ];
+    let mut args = args.to_vec();
+    args.extend(["--csv", csv.to_str().unwrap(), "--plot", png.to_str().unwrap()]);
+    let out = lagrange(&args, None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let text_csv = std::fs::read_to_string(&csv).unwrap();
+    let header = text_csv.lines().next().unwrap();
+    assert!(
+        header.starts_with("time,q:root_joint.x,q:root_joint.y,q:root_joint.z,q:root_joint.qx,q:root_joint.qy,q:root_joint.qz,q:root_joint.qw,q:FL_HAA,"),
+        "{header}"
+    );
+    assert!(header.contains(",qd:root_joint.vx,qd:root_joint.vy,qd:root_joint.vz,qd:root_joint.wx,qd:root_joint.wy,qd:root_joint.wz,qd:FL_HAA,"));
+    let last = last_row(&text_csv);
+    let quaternion: f64 = ["qx", "qy", "qz", "qw"].iter().map(|c| last[&format!("q:root_joint.{c}")].powi(2)).sum();
+    assert!((quaternion.sqrt() - 1.0).abs() < 1e-12, "unit quaternion");
+    // No ground yet: the base falls ½ g t² and turns at 1 rad/s about its z axis.
+    assert!((last["q:root_joint.z"] + 0.5 * 9.81 * 0.25).abs() < 0.05, "{last:?}");
+    assert!((last["qd:root_joint.wz"] - 1.0).abs() < 0.2, "{last:?}");
+    let first_energy: f64 = text_csv.lines().nth(1).unwrap().split(',').last().unwrap().parse().unwrap();
+    assert!((last["energy"] - first_energy).abs() < 1e-6 * first_energy.abs().max(1.0), "passive: energy kept");
+    assert_eq!(&std::fs::read(&png).unwrap()[1..4], b"PNG");
+    // A target on the floating base is refused with the joint's name.
+    let out =
+        lagrange(&["simulate", urdf.to_str().unwrap(), "--floating-base", "--command", "root_joint=position:0"], None);
+    assert!(
+        text(&out.stderr)
+            .contains("joint `root_joint` is a floating joint; commands drive joints with one degree of freedom"),
+        "{}",
+        text(&out.stderr)
     );
 }

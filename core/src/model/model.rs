@@ -206,6 +206,38 @@ impl Model {
         &self.joints
     }
 
+    /// A name for each configuration coordinate (`nq`): the joint's name for a joint
+    /// with one degree of freedom, `J.qx … J.qw` for a spherical joint `J`, and
+    /// `J.x J.y J.z J.qx … J.qw` for a free-flyer.
+    pub fn configuration_names(&self) -> Vec<String> {
+        self.coordinate_names(|kind| match kind {
+            super::JointKind::Spherical => &["qx", "qy", "qz", "qw"],
+            super::JointKind::FreeFlyer => &["x", "y", "z", "qx", "qy", "qz", "qw"],
+            _ => &[],
+        })
+    }
+
+    /// A name for each velocity coordinate (`nv`): the joint's name, `J.wx J.wy J.wz`
+    /// for a spherical joint, `J.vx J.vy J.vz J.wx J.wy J.wz` for a free-flyer.
+    pub fn velocity_names(&self) -> Vec<String> {
+        self.coordinate_names(|kind| match kind {
+            super::JointKind::Spherical => &["wx", "wy", "wz"],
+            super::JointKind::FreeFlyer => &["vx", "vy", "vz", "wx", "wy", "wz"],
+            _ => &[],
+        })
+    }
+
+    fn coordinate_names(&self, suffixes: impl Fn(super::JointKind) -> &'static [&'static str]) -> Vec<String> {
+        let mut names = Vec::new();
+        for joint in &self.joints {
+            match suffixes(joint.kind) {
+                [] => names.push(joint.name.clone()),
+                parts => names.extend(parts.iter().map(|p| format!("{}.{p}", joint.name))),
+            }
+        }
+        names
+    }
+
     /// Index in [`Self::joints`] of the joint called `name` (for a scalar model also
     /// its index in `q` and `qd`).
     pub fn joint_index(&self, name: &str) -> Option<usize> {
