@@ -24,7 +24,9 @@ pub struct Robot(pub Handle<RobotAsset>);
 pub struct BuiltinRobot(pub String);
 
 /// The joint positions and velocities, in the model's joint order
-/// (`model.joints()`): `q` [rad or m], `qd` [rad/s or m/s].
+/// (`model.joints()`): `q` [rad or m] with `nq` entries (a floating base's
+/// `[x, y, z, qx, qy, qz, qw]` first, see `lagrange::configuration`), `qd`
+/// [rad/s or m/s] with `nv`.
 ///
 /// Written in [`crate::LagrangeSystems::Writeback`]. Writing it yourself teleports the
 /// robot: in the next [`crate::LagrangeSystems::Prepare`] a state that differs from the
@@ -33,9 +35,9 @@ pub struct BuiltinRobot(pub String);
 /// the asset's.
 #[derive(Component, Clone, Debug, Default, PartialEq)]
 pub struct JointState {
-    /// [rad or m] joint positions.
+    /// [rad or m] joint positions (`nq` entries).
     pub q: Vec<f64>,
-    /// [rad/s or m/s] joint velocities.
+    /// [rad/s or m/s] joint velocities (`nv` entries).
     pub qd: Vec<f64>,
 }
 
@@ -76,6 +78,7 @@ pub struct RobotLink {
     /// The robot entity (the one with [`Robot`]).
     pub robot: Entity,
     /// Body index in the model (`0..model.n_bodies()`); body `i ≥ 1` is moved by joint
-    /// `i - 1` of [`JointState`].
+    /// `i - 1` of `model.joints()`, whose coordinates in [`JointState`] start at
+    /// `model.idx_q(i - 1)` and `model.idx_v(i - 1)`.
     pub body: usize,
 }

@@ -62,11 +62,15 @@ pub(crate) fn draw_gizmos(
             continue;
         }
         let joint = model.joint(link.body);
+        if !joint.kind.is_scalar() {
+            // A spherical joint or a floating base has no axis and no actuator.
+            continue;
+        }
         let axis = vec3(&joint.axis.into_inner());
         if settings.joint_axes {
             gizmos.line(at(-AXIS * axis), at(AXIS * axis), Color::srgb(1.0, 0.85, 0.1));
         }
-        let k = link.body - 1;
+        let k = model.idx_v(link.body - 1);
         let torque = actuators.torque.get(k).copied().unwrap_or(0.0);
         if settings.torques && torque != 0.0 {
             let largest = actuators.torque.iter().fold(0.0_f64, |m, t| m.max(t.abs()));

@@ -60,7 +60,7 @@ mod tests {
         let model = lagrange::robots::builtin("puma560").unwrap().model;
         let pieces = skeleton(&model);
         let balls = pieces.iter().filter(|p| matches!(p, Piece::Joint { .. })).count();
-        assert_eq!(balls, model.nv());
+        assert_eq!(balls, model.n_joints());
         for body in 1..model.n_bodies() {
             let rods = pieces.iter().filter(|p| matches!(p, Piece::Rod { body: b, .. } if *b == body)).count();
             // The Puma's wrist bodies 4 and 5 share the wrist centre with their child.

@@ -114,18 +114,12 @@ pub(crate) fn spawn_robots(
             }
             continue;
         };
-        let n = asset.model().nv();
+        let (nq, nv) = (asset.model().nq(), asset.model().nv());
         let state = match joints {
-            Some(j) if j.q.len() == n && j.qd.len() == n => {
-                let mut state = SimState::at_rest(DVector::from_column_slice(&j.q));
-                state.qd.copy_from_slice(&j.qd);
-                state
+            Some(j) if j.q.len() == nq && j.qd.len() == nv => {
+                SimState::new(DVector::from_column_slice(&j.q), DVector::from_column_slice(&j.qd))
             }
-            _ => {
-                let mut state = SimState::at_rest(asset.description.initial_q.clone());
-                state.qd.copy_from(&asset.description.initial_qd);
-                state
-            }
+            _ => SimState::new(asset.description.initial_q.clone(), asset.description.initial_qd.clone()),
         };
         let sim = match RobotSimulation::new(handle.id(), asset.model().clone(), settings.integrator, dt, state) {
             Ok(sim) => sim,
@@ -162,7 +156,7 @@ pub(crate) fn spawn_robots(
             visuals.spawn(&mut commands, handle.id(), asset, &links);
         }
         let joints = JointState { q: sim.state().q.as_slice().to_vec(), qd: sim.state().qd.as_slice().to_vec() };
-        let actuators = Actuators { torque: vec![0.0; n], current: sim.state().current.as_slice().to_vec() };
+        let actuators = Actuators { torque: vec![0.0; nv], current: sim.state().current.as_slice().to_vec() };
         commands.entity(entity).insert((sim, joints, actuators)).insert_if_new(JointCommand::default());
     }
 }

@@ -19,12 +19,12 @@ pub(crate) fn apply_inputs(mut robots: Query<(Entity, &mut RobotSimulation, Ref<
             warn!("robot `{}` ({entity}): JointCommand not applied: {e}", sim.model().name());
         }
         if sim.differs_from(&joints.q, &joints.qd) {
-            let n = sim.model().nv();
-            if joints.q.len() == n && joints.qd.len() == n {
+            let (nq, nv) = (sim.model().nq(), sim.model().nv());
+            if joints.q.len() == nq && joints.qd.len() == nv {
                 sim.teleport(&joints.q, &joints.qd);
             } else {
                 warn!(
-                    "robot `{}` ({entity}): JointState has {} positions and {} velocities, expected {n} of each; ignored",
+                    "robot `{}` ({entity}): JointState has {} positions and {} velocities, expected {nq} and {nv}; ignored",
                     sim.model().name(),
                     joints.q.len(),
                     joints.qd.len()
