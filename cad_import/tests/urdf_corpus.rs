@@ -474,7 +474,7 @@ const TABLE: &[(&str, Outcome)] = &[
         "handwritten/planar_joint.urdf",
         Refused {
             at: "6:3",
-            says: "<joint name=\"slide\">: type `planar`: planar joints are not supported yet (urdfdom reads them; Lagrange's core has no planar joint); expected revolute, continuous, prismatic or fixed",
+            says: "<joint name=\"slide\">: type `planar`: planar joints are not supported (urdfdom reads them; Lagrange's core has no planar joint: model it as two prismatic joints and a revolute one); expected revolute, continuous, prismatic, fixed or floating",
         },
     ),
     ("handwritten/revolute_without_limit.urdf", Opens { dof: 1, missing_meshes: 0, warnings: "MissingLimits 6:3" }),
@@ -528,14 +528,14 @@ const TABLE: &[(&str, Outcome)] = &[
     ("icub-models/robots/left_wrist_mk2/model.urdf", Opens { dof: 3, missing_meshes: 8, warnings: "" }),
 ];
 
-/// `manifest.tsv`: each file → (its moving joints, its meshes), as `tools/collect.py`
+/// `manifest.tsv`: each file → (its degrees of freedom, its meshes), as `tools/collect.py`
 /// counted them from the XML.
 fn manifest_counts() -> BTreeMap<String, (usize, usize)> {
     let text = std::fs::read_to_string(corpus().join("manifest.tsv")).expect("manifest.tsv");
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("a header").split('\t').collect();
     let column = |name: &str| header.iter().position(|h| *h == name).expect("a manifest column");
-    let (file, moving, meshes) = (column("file"), column("moving_joints"), column("meshes"));
+    let (file, moving, meshes) = (column("file"), column("dof"), column("meshes"));
     lines
         .map(|line| {
             let cells: Vec<&str> = line.split('\t').collect();
@@ -675,7 +675,7 @@ fn the_table_covers_every_corpus_file_and_each_import_gives_its_row() {
             && (*dof, *missing_meshes) != (moving, meshes)
         {
             problems.push(format!(
-                "{file}: the row says {dof} dof and {missing_meshes} missing meshes; the XML has {moving} moving joints and {meshes} meshes"
+                "{file}: the row says {dof} dof and {missing_meshes} missing meshes; the XML has {moving} degrees of freedom and {meshes} meshes"
             ));
         }
     }
