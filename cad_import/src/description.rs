@@ -6,7 +6,7 @@ use lagrange::Model;
 use nalgebra::{DVector, Vector3};
 
 use crate::format::Format;
-use crate::{Geometry, ImportReport, LinkGeometry, Robot, Warning};
+use crate::{Collision, Geometry, ImportReport, LinkGeometry, Robot, Warning};
 
 /// A robot ready to simulate or show: the model (actuators applied) with its geometry,
 /// named poses, initial state and import report. [`crate::load`] returns one for every
@@ -28,13 +28,18 @@ pub struct Description {
     /// import report (geometry and report empty for a built-in robot).
     pub robot: Robot,
     /// Named poses [rad or m]: a robot.toml's `[poses]` or a built-in's (the first is
-    /// its default); none for a URDF or Simscape file.
+    /// its default), then the group states of the SRDF read with it
+    /// ([`crate::srdf::Srdf::poses`]); none for a URDF without SRDF or a Simscape file.
     pub poses: Vec<(String, DVector<f64>)>,
     /// [rad or m] the initial positions: a robot.toml's `[initial]`, a built-in's
     /// default pose, else zeros.
     pub initial_q: DVector<f64>,
     /// [rad/s or m/s] the initial velocities: a robot.toml's `[initial] qd`, else zeros.
     pub initial_qd: DVector<f64>,
+    /// Which link pairs are never tested for collision and the links' surfaces: from
+    /// a robot.toml's `[collision]` and the SRDF read with the description (none and
+    /// [`crate::Surface::DEFAULT`] otherwise). The shapes are [`Robot::collisions`].
+    pub collision: Collision,
 }
 
 /// Whether a mesh is shown or collided with.
@@ -76,6 +81,7 @@ impl Description {
             poses: Vec::new(),
             initial_q: DVector::zeros(nv),
             initial_qd: DVector::zeros(nv),
+            collision: Collision::default(),
         }
     }
 

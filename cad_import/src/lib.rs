@@ -15,6 +15,7 @@
 //! | xacro (expanded to URDF) | [`urdf::load`], [`xacro::expand_file`] |
 //! | Simscape Multibody / SimMechanics XML, both generations | [`simscape::load`], [`simscape::parse_str`] |
 //! | `*.robot.toml` (DH rows or a URDF source, plus actuators and poses) | [`robot_toml::load`], [`robot_toml::parse_str`] |
+//! | SRDF beside a URDF (disabled collision pairs, group states as poses) | read by [`load`]; [`load_with_srdf`], [`srdf::load`] |
 //!
 //! Then: [`check::check`] and [`check::repair`] for physical defects, [`mesh`] for mesh
 //! files and their mass properties, [`mod@write`] for URDF and robot.toml output, and
@@ -44,6 +45,7 @@
 #![warn(missing_docs)]
 
 pub mod check;
+mod collision;
 mod description;
 pub mod error;
 pub mod format;
@@ -59,16 +61,18 @@ pub mod report;
 mod robot;
 pub mod robot_toml;
 pub mod simscape;
+pub mod srdf;
 mod transmission;
 pub mod urdf;
 pub mod write;
 pub mod xacro;
 pub mod xml_document;
 
+pub use collision::{Collision, DisabledPair, PairSource, Surface};
 pub use description::{Description, GeometryRole, MeshReference};
 pub use error::{ImportError, Location};
 pub use geometry::{Geometry, LinkGeometry};
-pub use load::{load, parse_str};
+pub use load::{load, load_with_srdf, parse_str};
 pub use material::Material;
 pub use report::{ImportReport, Warning, WarningKind};
 pub use robot::Robot;

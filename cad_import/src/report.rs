@@ -80,6 +80,11 @@ pub enum WarningKind {
     /// An element that says nothing (a `<texture>` without `filename`) was ignored
     /// (a note).
     EmptyElement,
+    /// An SRDF was read with the description (a note naming it and what it gave).
+    SrdfRead,
+    /// An SRDF entry names a link or joint the model does not have, or a fixed joint
+    /// where a moving one is needed; the entry is dropped.
+    UnknownName,
 }
 
 impl WarningKind {
@@ -88,7 +93,7 @@ impl WarningKind {
     /// otherwise (an import warning is never an [`Severity::Error`]).
     pub fn severity(self) -> Severity {
         match self {
-            WarningKind::AxisNormalised | WarningKind::EmptyElement => Severity::Note,
+            WarningKind::AxisNormalised | WarningKind::EmptyElement | WarningKind::SrdfRead => Severity::Note,
             _ => Severity::Warning,
         }
     }

@@ -18,6 +18,8 @@ pub(crate) enum Rule {
     Positive,
     /// ≠ 0.
     NonZero,
+    /// In \[0, 1\].
+    UnitInterval,
 }
 
 /// `value` (the number at `path`, `what` in `unit`) if it obeys `rule`.
@@ -35,6 +37,7 @@ pub(crate) fn number(
             Rule::NonNegative => value >= 0.0,
             Rule::Positive => value > 0.0,
             Rule::NonZero => value != 0.0,
+            Rule::UnitInterval => (0.0..=1.0).contains(&value),
         };
     if ok {
         return Ok(value);
@@ -45,6 +48,7 @@ pub(crate) fn number(
         Rule::NonNegative => format!("a {what} ≥ 0{unit}"),
         Rule::Positive => format!("a {what} > 0{unit}"),
         Rule::NonZero => format!("a finite, non-zero {what}"),
+        Rule::UnitInterval => format!("a {what} in [0, 1]{unit}"),
     };
     Err(bad_value(doc, path, format!("the {what} is {value}{unit}"), expected))
 }

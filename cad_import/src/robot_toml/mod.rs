@@ -41,6 +41,13 @@
 //! [initial]                   # zero by default
 //! pose = "folded"             # or q = [..]
 //! qd = [0.0, 0.0]
+//!
+//! [collision]                 # every key optional
+//! disable = [["link1", "link2"]]  # link pairs never tested for collision
+//! friction = 0.8              # Coulomb coefficient of every link, ≥ 0; 0.8 by default
+//! restitution = 0.0           # in [0, 1]; 0 by default
+//! [collision.link.link2]      # one link's surface; a key it omits is the table's
+//! friction = 0.3
 //! ```
 //!
 //! Exactly one of `source` and `[[dh]]` gives the model. Every table rejects keys it
@@ -50,6 +57,7 @@
 
 mod actuators;
 mod checks;
+mod collision;
 mod dh;
 mod document;
 mod initial;
@@ -63,6 +71,7 @@ use nalgebra::Vector3;
 use self::document::{Document, Step};
 use self::raw::RawDescription;
 use crate::format::Format;
+use crate::srdf::{self as srdf_reader, Companion};
 use crate::urdf::UrdfOptions;
 use crate::{Description, ImportError, ImportReport, Robot};
 
@@ -85,9 +94,22 @@ pub fn load(path: &Path, options: &UrdfOptions) -> Result<Description, ImportErr
 /// `[actuators.X]` for no moving joint ([`ImportError::UnknownJoint`]), an unknown
 /// `[initial] pose` ([`ImportError::UnknownPose`]), both or neither of `source` and
 /// `[[dh]]` ([`ImportError::ModelSource`]), a robot.toml as `source`
-/// ([`ImportError::BadValue`]), a tree the builder refuses
-/// ([`ImportError::Build`]), and the `source` file's own errors.
+/// ([`ImportError::BadValue`]), an unknown link or a friction < 0 or restitution
+/// outside [0, 1] in `[collision]` ([`ImportError::BadValue`]), a tree the builder
+/// refuses ([`ImportError::Build`]), and the `source` file's own errors. A URDF
+/// `source`'s SRDF ([`crate::srdf::beside`] it) is read too, after `[poses]` (an
+/// `[initial] pose` names one of `[poses]`).
 pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Description, ImportError> {
+    parse_with(text, file, options, Companion::Beside)
+}
+
+/// [`parse_str`] with the SRDF `companion` says (beside the `source` URDF, or a file).
+pub(crate) fn parse_with(
+    text: &str,
+    file: &Path,
+    options: &UrdfOptions,
+    companion: Companion,
+) -> Result<Description, ImportError> {
     let doc = Document::parse(text, file)?;
     let raw: RawDescription = doc.deserialize()?;
     let gravity = match &raw.gravity {
@@ -97,7 +119,7 @@ pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Descr
         }
         None => options.gravity,
     };
-    let mut robot = match (&raw.source, raw.dh.is_empty()) {
+    let (mut robot, urdf) = match (&raw.source, raw.dh.is_empty()) {
         (Some(source), true) => {
             if raw.dh_convention.is_some() {
                 let problem = "the model comes from `source`, which has no DH rows".to_string();
@@ -109,7 +131,7 @@ pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Descr
         (None, false) => {
             let mut report = ImportReport::default();
             let model = dh::model(&doc, &raw.name, raw.dh_convention, &raw.dh, gravity, &mut report)?;
-            Robot { report, ..Robot::bare(model) }
+            (Robot { report, ..Robot::bare(model) }, None)
         }
         (Some(_), false) => {
             return Err(ImportError::ModelSource {
@@ -127,12 +149,18 @@ pub fn parse_str(text: &str, file: &Path, options: &UrdfOptions) -> Result<Descr
     let model = actuators::apply(&doc, &raw.actuators, &robot.model, &robot.transmissions, &mut robot.report)?;
     robot.model = model.with_name(&raw.name);
     let states = initial::states(&doc, &raw.poses, raw.initial.as_ref(), robot.model.nv())?;
-    Ok(Description {
+    let collision = collision::collision(&doc, raw.collision.as_ref(), &robot.model)?;
+    let mut description = Description {
         name: raw.name,
         format: Format::RobotToml,
         robot,
         poses: states.poses,
         initial_q: states.q,
         initial_qd: states.qd,
-    })
+        collision,
+    };
+    if let Some(srdf) = companion.path(urdf.as_deref()) {
+        srdf_reader::attach(&mut description, &srdf)?;
+    }
+    Ok(description)
 }

@@ -21,6 +21,7 @@ pub(crate) struct RawDescription {
     #[serde(default)]
     pub(crate) poses: BTreeMap<String, Vec<f64>>,
     pub(crate) initial: Option<RawInitial>,
+    pub(crate) collision: Option<RawCollision>,
 }
 
 /// `dh_convention`.
@@ -128,4 +129,25 @@ pub(crate) struct RawInitial {
     pub(crate) q: Option<Vec<f64>>,
     pub(crate) qd: Option<Vec<f64>>,
     pub(crate) pose: Option<String>,
+}
+
+/// `[collision]`: disabled link pairs and surfaces (the table's own `friction`,
+/// `restitution` are the default of every link).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, expecting = "a table")]
+pub(crate) struct RawCollision {
+    #[serde(default)]
+    pub(crate) disable: Vec<Vec<String>>,
+    pub(crate) friction: Option<f64>,
+    pub(crate) restitution: Option<f64>,
+    #[serde(default)]
+    pub(crate) link: BTreeMap<String, RawSurface>,
+}
+
+/// `[collision.link.NAME]`; a key it omits is the table's default.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, expecting = "a table")]
+pub(crate) struct RawSurface {
+    pub(crate) friction: Option<f64>,
+    pub(crate) restitution: Option<f64>,
 }

@@ -28,7 +28,9 @@
 //!   moving bodies warned, as the URDF reader does;
 //! - meshes become visuals, [`Geometry::Mesh`](crate::Geometry::Mesh) whose `scale`
 //!   turns the file's units into metres (`0.0254` for an STL in inches); they are
-//!   located beside the XML file but not loaded; a missing one is warned.
+//!   located beside the XML file but not loaded; a missing one is warned. Each is
+//!   a collision shape too (the same mesh, placement and scale: an export's meshes
+//!   are the parts' CAD surfaces, the only geometry it has).
 //!
 //! First generation (`gen1`): `<Body>` (mass, inertia about the CG in the CG
 //! frame's axes, frames, `geometryFileName`, `MaterialProp` colour), `<Ground>`,

@@ -49,10 +49,12 @@ pub(crate) fn robot(graph: Graph, options: &SimscapeOptions) -> Result<Robot, Im
     warn_massless_bodies(&model, &graph, &mut warnings);
 
     let (visuals, materials) = visuals(&graph, &x_world_link, &mut warnings);
+    // The export's meshes are the parts' CAD surfaces: each collides as it looks.
+    let collisions = visuals.iter().map(|v| LinkGeometry { material: None, ..v.clone() }).collect();
     let mut report = ImportReport { warnings };
     // In file order, as a compiler lists its warnings.
     report.warnings.sort_by_key(|w| w.location.as_ref().map_or((u32::MAX, u32::MAX), |l| (l.line, l.column)));
-    Ok(Robot { model, visuals, collisions: Vec::new(), materials, transmissions: Vec::new(), report })
+    Ok(Robot { model, visuals, collisions, materials, transmissions: Vec::new(), report })
 }
 
 /// A spanning tree of the joint graph.
