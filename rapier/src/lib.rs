@@ -26,6 +26,9 @@
 //! # Ok::<(), lagrange_rapier::RapierError>(())
 //! ```
 //!
+//! [`collision`] turns a robot's collision geometry into parry3d shapes on the model's
+//! bodies, with the body pairs to test.
+//!
 //! ## How the model maps onto rapier
 //!
 //! | Lagrange | rapier |
@@ -91,6 +94,7 @@
 
 #![warn(missing_docs)]
 
+pub mod collision;
 pub mod compare;
 mod convert;
 mod error;
