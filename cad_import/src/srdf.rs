@@ -24,6 +24,7 @@ use nalgebra::DVector;
 use roxmltree::Node;
 
 use crate::collision::{DisabledPair, PairSource};
+use crate::model_folder::lexically_normal;
 use crate::urdf::xml::{Reader, children, tag};
 use crate::xml_document::{DEFAULT_MAX_FILE_SIZE, read_text};
 use crate::{Description, ImportError, Warning, WarningKind};
@@ -99,7 +100,7 @@ pub fn beside(urdf: &Path) -> Option<PathBuf> {
     let stem = name.split('.').next().filter(|s| !s.is_empty())?;
     let folder = urdf.parent().unwrap_or(Path::new(""));
     let file = format!("{stem}.srdf");
-    let candidates = [folder.join(&file), folder.join("..").join("srdf").join(&file)];
+    let candidates = [folder.join(&file), lexically_normal(&folder.join("..").join("srdf").join(&file))];
     candidates.into_iter().find(|p| p.is_file())
 }
 

@@ -1,5 +1,5 @@
 //! `lagrange inspect`: a readable tree of links and joints, masses, actuators,
-//! poses and warnings.
+//! poses, collision geometry and warnings.
 
 use std::fmt::Write;
 use std::path::Path;
@@ -7,8 +7,9 @@ use std::path::Path;
 use lagrange::{Actuator, Data, FrameKind, Joint, JointDynamics, JointKind, Model};
 use nalgebra::{DVector, Vector3};
 
-use lagrange_cad::Description;
 use lagrange_cad::format::Format;
+use lagrange_cad::{Description, Geometry, PairSource};
+use lagrange_rapier::collision::{Exclusion, MeshMode, collision_pairs};
 
 use crate::source::{self, LoadArgs, SourceError};
 
@@ -41,6 +42,7 @@ pub fn run(model_path: &Path, load: &LoadArgs) -> Result<(), SourceError> {
     let _ = writeln!(out, "Gravity         {} m/s²", vec3(&model.gravity()));
     write_actuators(&mut out, model);
     write_states(&mut out, &loaded);
+    write_collision(&mut out, &loaded);
     let warnings = loaded.warnings();
     if warnings.is_empty() {
         let _ = writeln!(out, "\nNo warnings.");
@@ -153,6 +155,65 @@ fn write_states(out: &mut String, loaded: &Description) {
         }
     }
     let _ = writeln!(out, "\nInitial state   q = {}, q̇ = {}", vector(&loaded.initial_q), vector(&loaded.initial_qd));
+}
+
+/// The collision shapes per link with their surfaces, and the pairs never tested with
+/// why: bodies joined by a joint (adjacent), link pairs an SRDF or the robot.toml
+/// disables.
+fn write_collision(out: &mut String, loaded: &Description) {
+    let shapes = &loaded.robot.collisions;
+    if shapes.is_empty() {
+        let _ = writeln!(out, "\nCollision shapes: none");
+        return;
+    }
+    let _ = writeln!(out, "\nCollision shapes ({}, link frame sizes in m):", shapes.len());
+    let width = shapes.iter().map(|s| s.link.chars().count()).max().unwrap_or(0);
+    for shape in shapes {
+        let surface = loaded.collision.surface(&shape.link);
+        let kind = match &shape.geometry {
+            Geometry::Box { size } => format!("box {} × {} × {}", num(size.x), num(size.y), num(size.z)),
+            Geometry::Cylinder { radius, length } => {
+                format!("cylinder radius {}, length {} (along z)", num(*radius), num(*length))
+            }
+            Geometry::Sphere { radius } => format!("sphere radius {}", num(*radius)),
+            Geometry::Mesh { uri, scale, .. } => format!(
+                "mesh {uri} ({}, scale [{}, {}, {}])",
+                MeshMode::default().name(),
+                num(scale.x),
+                num(scale.y),
+                num(scale.z)
+            ),
+        };
+        let (friction, restitution) = (num(surface.friction), num(surface.restitution));
+        let _ = writeln!(out, "  {:width$}  {kind}; friction {friction}, restitution {restitution}", shape.link);
+    }
+    let model = loaded.model();
+    let pairs = collision_pairs(model, shapes, &loaded.collision);
+    let adjacent: Vec<String> = pairs
+        .excluded
+        .iter()
+        .filter_map(|pair| match &pair.why {
+            Exclusion::Joined { joint } => {
+                let [a, b] = pair.bodies.map(|body| model.body_name(body));
+                Some(format!("{a} – {b}  adjacent (joint `{joint}`)"))
+            }
+            Exclusion::Disabled(_) => None,
+        })
+        .collect();
+    let disabled = loaded.collision.disabled.iter().map(|pair| {
+        let source = match &pair.source {
+            PairSource::Srdf { file, reason } if reason.is_empty() => format!("SRDF {}", file.display()),
+            PairSource::Srdf { file, reason } => format!("SRDF {} ({reason})", file.display()),
+            PairSource::RobotToml => "robot.toml".to_string(),
+        };
+        format!("{} – {}  {source}", pair.link1, pair.link2)
+    });
+    let lines: Vec<String> = adjacent.into_iter().chain(disabled).collect();
+    let _ = writeln!(out, "Collision pairs not tested ({}):", lines.len());
+    for line in lines {
+        let _ = writeln!(out, "  {line}");
+    }
+    let _ = writeln!(out, "Body pairs tested: {}", pairs.tested.len());
 }
 
 /// Writes frame `f` and its subtree, drawn with box characters.

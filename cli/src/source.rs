@@ -18,6 +18,11 @@ pub struct LoadArgs {
     /// and the package paths; by default they are reported and not read.
     #[arg(long)]
     pub allow_outside_paths: bool,
+    /// Read this SRDF (disabled collision pairs, group states as poses) instead of the
+    /// one beside the URDF (`<stem>.srdf` in its folder or `../srdf/<stem>.srdf`);
+    /// not for `builtin:` robots.
+    #[arg(long, value_name = "FILE")]
+    pub srdf: Option<PathBuf>,
 }
 
 impl LoadArgs {
@@ -45,6 +50,14 @@ pub enum SourceError {
         name: String,
         /// The built-in robots.
         names: &'static [&'static str],
+    },
+    /// `--srdf` was given with a built-in robot, which has no link names from a file.
+    #[error("builtin:{name}: --srdf {}: a built-in robot is not read with an SRDF; expected a URDF, Simscape or robot.toml MODEL", srdf.display())]
+    SrdfWithBuiltin {
+        /// The built-in's name.
+        name: String,
+        /// The SRDF given.
+        srdf: PathBuf,
     },
     /// The repaired model could not be built.
     #[error("the repaired model cannot be built: {0}")]
@@ -74,8 +87,15 @@ fn list(names: &[&str]) -> String {
 pub fn load(path: &Path, args: &LoadArgs) -> Result<Description, SourceError> {
     let text = path.to_string_lossy();
     if let Some(name) = text.strip_prefix("builtin:") {
+        if let Some(srdf) = &args.srdf {
+            return Err(SourceError::SrdfWithBuiltin { name: name.to_string(), srdf: srdf.clone() });
+        }
         return Description::builtin(name)
             .ok_or_else(|| SourceError::UnknownBuiltin { name: name.to_string(), names: lagrange::robots::names() });
     }
-    Ok(lagrange_cad::load(path, &args.urdf_options())?)
+    let description = match &args.srdf {
+        Some(srdf) => lagrange_cad::load_with_srdf(path, &args.urdf_options(), srdf)?,
+        None => lagrange_cad::load(path, &args.urdf_options())?,
+    };
+    Ok(description)
 }

@@ -1,9 +1,9 @@
 //! Which body pairs are tested for collision, and why the others are not.
 
 use lagrange::Model;
-use lagrange_cad::{Collision, DisabledPair};
+use lagrange_cad::{Collision, DisabledPair, LinkGeometry};
 
-use super::BodyShape;
+use super::shapes::link_frame;
 
 /// Why a pair of bodies is not tested.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,16 +37,20 @@ pub struct CollisionPairs {
     pub excluded: Vec<ExcludedPair>,
 }
 
-/// The pairs of bodies of `model` that carry `shapes`: all of them except bodies
-/// joined by a joint ([`Model::parent`]) and pairs whose links (each pair of a link
-/// with shapes on one body and one on the other) `collision` all disables. A body pair
-/// with some of its link pairs disabled is tested. A body is never paired with itself.
-pub fn collision_pairs(model: &Model, shapes: &[BodyShape], collision: &Collision) -> CollisionPairs {
-    let mut bodies: Vec<usize> = shapes.iter().map(|s| s.body).collect();
+/// The pairs of bodies of `model` that carry collision `shapes` (a robot's
+/// [`lagrange_cad::Robot::collisions`]; shapes on links the model lacks are left out):
+/// all of them except bodies joined by a joint ([`Model::parent`]) and pairs whose
+/// links (each pair of a link with shapes on one body and one on the other)
+/// `collision` all disables. A body pair with only some of its link pairs disabled is
+/// tested. A body is never paired with itself.
+pub fn collision_pairs(model: &Model, shapes: &[LinkGeometry], collision: &Collision) -> CollisionPairs {
+    let placed: Vec<(usize, &str)> =
+        shapes.iter().filter_map(|s| link_frame(model, &s.link).map(|f| (f.body, s.link.as_str()))).collect();
+    let mut bodies: Vec<usize> = placed.iter().map(|(body, _)| *body).collect();
     bodies.sort_unstable();
     bodies.dedup();
     let links_on = |body: usize| {
-        let mut links: Vec<&str> = shapes.iter().filter(|s| s.body == body).map(|s| s.link.as_str()).collect();
+        let mut links: Vec<&str> = placed.iter().filter(|(b, _)| *b == body).map(|(_, link)| *link).collect();
         links.sort_unstable();
         links.dedup();
         links

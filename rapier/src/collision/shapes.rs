@@ -2,7 +2,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use lagrange::{FrameKind, Transform};
+use lagrange::{Frame, FrameKind, Model, Transform};
 use lagrange_cad::mesh::{MeshError, MeshProblem};
 use lagrange_cad::{Collision, Geometry, LinkGeometry, Robot, Surface};
 use nalgebra::Vector3;
@@ -82,11 +82,7 @@ fn body_shape(
     geometry: &LinkGeometry,
     mode: MeshMode,
 ) -> Result<BodyShape, CollisionError> {
-    let model = &robot.model;
-    let frame = model
-        .frame_id(&geometry.link)
-        .map(|id| &model.frames()[id])
-        .filter(|f| f.kind == FrameKind::Link)
+    let frame = link_frame(&robot.model, &geometry.link)
         .ok_or_else(|| CollisionError::UnknownLink { index, link: geometry.link.clone() })?;
     let x_body_geometry = frame.x_body_frame.compose(&geometry.origin);
     let (shape, x_geometry_shape) = parry_shape(geometry, mode)?;
@@ -98,6 +94,11 @@ fn body_shape(
         shape,
         surface: collision.surface(&geometry.link),
     })
+}
+
+/// The frame of link `link` of `model` (its body and its place on it), if it has one.
+pub(super) fn link_frame<'m>(model: &'m Model, link: &str) -> Option<&'m Frame> {
+    model.frame_id(link).map(|id| &model.frames()[id]).filter(|f| f.kind == FrameKind::Link)
 }
 
 /// The parry3d shape of `geometry` and its placement in the geometry's frame.
