@@ -261,3 +261,19 @@ com = [-0.5, 0.0, 0.0]
     .unwrap_err();
     assert!(bad.to_string().contains("motor_mass"), "{bad}");
 }
+
+#[test]
+fn the_collision_table_gives_disabled_pairs_and_surfaces_with_documented_defaults() {
+    let base = "name = \"r\"\n[[dh]]\njoint = \"j1\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\n\
+                [[dh]]\njoint = \"j2\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\n";
+    let plain = parse(base);
+    assert!(plain.collision.disabled.is_empty());
+    assert_eq!(plain.collision.surface("link2"), lagrange_cad::Surface { friction: 0.8, restitution: 0.0 });
+    let d = parse(&format!(
+        "{base}[collision]\ndisable = [[\"link0\", \"link2\"]]\nrestitution = 0.2\n[collision.link.link2]\nfriction = 0.3\n"
+    ));
+    let pair = &d.collision.disabled[0];
+    assert_eq!((pair.link1.as_str(), pair.link2.as_str(), &pair.source), ("link0", "link2", &lagrange_cad::PairSource::RobotToml));
+    assert_eq!(d.collision.surface("link1"), lagrange_cad::Surface { friction: 0.8, restitution: 0.2 });
+    assert_eq!(d.collision.surface("link2"), lagrange_cad::Surface { friction: 0.3, restitution: 0.2 });
+}

@@ -228,3 +228,38 @@ fn an_unreadable_file_names_it() {
     assert!(error.location().is_none());
     assert!(error.to_string().starts_with("/nowhere/missing.robot.toml: cannot read the file"), "{error}");
 }
+
+#[test]
+fn impossible_collision_values() {
+    let links = "expected one of the model's links (link0, link1_proximal, link1)";
+    check(&[
+        (
+            with("[collision]\ndisable = [[\"link0\", \"elbow\"]]\n"),
+            &format!("9:22: `collision.disable[0][1]`: the model has no link `elbow`; {links}"),
+        ),
+        (
+            with("[collision]\ndisable = [[\"link0\"]]\n"),
+            "9:12: `collision.disable[0]`: 1 link names; expected two link names, [\"link_a\", \"link_b\"]",
+        ),
+        (
+            with("[collision.link.hand]\nfriction = 0.5\n"),
+            &format!("8:1: `collision.link.hand`: the model has no link `hand`; {links}"),
+        ),
+        (
+            with("[collision]\nfriction = -0.1\n"),
+            "9:12: `collision.friction`: the friction coefficient is -0.1; expected a friction coefficient ≥ 0",
+        ),
+        (
+            with("[collision.link.link1]\nrestitution = 1.5\n"),
+            "9:15: `collision.link.link1.restitution`: the coefficient of restitution is 1.5; expected a coefficient of restitution in [0, 1]",
+        ),
+        (
+            with("[collision]\nrestitution = -0.5\n"),
+            "9:15: `collision.restitution`: the coefficient of restitution is -0.5; expected a coefficient of restitution in [0, 1]",
+        ),
+        (
+            with("[collision]\nstiffness = 1e6\n"),
+            "9:1: `collision`: unknown key `stiffness`; expected one of `disable`, `friction`, `restitution`, `link`",
+        ),
+    ]);
+}
