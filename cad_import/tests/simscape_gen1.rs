@@ -495,3 +495,14 @@ fn an_orientation_off_orthonormal_beyond_rounding_is_snapped_with_a_located_warn
     let robot = parse(&text).unwrap_or_else(|e| panic!("{e}"));
     assert!(robot.report.warnings.is_empty(), "{:?}", robot.report.warnings);
 }
+
+#[test]
+fn every_mesh_is_a_collision_shape_as_well_as_a_visual() {
+    let robot = import(&common::kept(ICUB));
+    assert!(!robot.visuals.is_empty());
+    assert_eq!(robot.collisions.len(), robot.visuals.len());
+    for (collision, visual) in robot.collisions.iter().zip(&robot.visuals) {
+        assert_eq!((&collision.link, &collision.origin, &collision.geometry), (&visual.link, &visual.origin, &visual.geometry));
+        assert_eq!(collision.material, None);
+    }
+}
