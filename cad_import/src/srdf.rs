@@ -172,7 +172,8 @@ pub fn parse_str(text: &str, file: &Path, model: &Model) -> Result<Srdf, ImportE
             r.warn(node, WarningKind::UnknownName, message);
         }
     }
-    let group_states = children(root, "group_state").map(|node| group_state(&mut r, node, model)).collect::<Result<_, _>>()?;
+    let group_states =
+        children(root, "group_state").map(|node| group_state(&mut r, node, model)).collect::<Result<_, _>>()?;
     let mut warnings = r.warnings;
     warnings.sort_by_key(|w| w.location.as_ref().map(|l| (l.line, l.column)));
     Ok(Srdf { file: file.to_path_buf(), disabled, group_states, warnings })

@@ -273,7 +273,10 @@ fn the_collision_table_gives_disabled_pairs_and_surfaces_with_documented_default
         "{base}[collision]\ndisable = [[\"link0\", \"link2\"]]\nrestitution = 0.2\n[collision.link.link2]\nfriction = 0.3\n"
     ));
     let pair = &d.collision.disabled[0];
-    assert_eq!((pair.link1.as_str(), pair.link2.as_str(), &pair.source), ("link0", "link2", &lagrange_cad::PairSource::RobotToml));
+    assert_eq!(
+        (pair.link1.as_str(), pair.link2.as_str(), &pair.source),
+        ("link0", "link2", &lagrange_cad::PairSource::RobotToml)
+    );
     assert_eq!(d.collision.surface("link1"), lagrange_cad::Surface { friction: 0.8, restitution: 0.2 });
     assert_eq!(d.collision.surface("link2"), lagrange_cad::Surface { friction: 0.3, restitution: 0.2 });
 }

@@ -502,7 +502,10 @@ fn every_mesh_is_a_collision_shape_as_well_as_a_visual() {
     assert!(!robot.visuals.is_empty());
     assert_eq!(robot.collisions.len(), robot.visuals.len());
     for (collision, visual) in robot.collisions.iter().zip(&robot.visuals) {
-        assert_eq!((&collision.link, &collision.origin, &collision.geometry), (&visual.link, &visual.origin, &visual.geometry));
+        assert_eq!(
+            (&collision.link, &collision.origin, &collision.geometry),
+            (&visual.link, &visual.origin, &visual.geometry)
+        );
         assert_eq!(collision.material, None);
     }
 }

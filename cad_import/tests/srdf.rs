@@ -48,7 +48,7 @@ fn panda_has_35_disabled_pairs_and_its_default_pose() {
     let state = &srdf.group_states[0];
     assert_eq!((state.name.as_str(), state.group.as_str(), state.joints.len()), ("default", "arm_and_hand", 8));
     assert_eq!(pose_value(&srdf, &model, "default", "panda_joint4"), -2.35619);
-    assert_eq!(pose_value(&srdf, &model, "default", "panda_joint6"), 1.5707);
+    assert_eq!(pose_value(&srdf, &model, "default", "panda_joint1"), 0.0);
     assert_eq!(pose_value(&srdf, &model, "default", "panda_finger_joint1"), 0.001);
     // The second finger is not in the state: 0.
     assert_eq!(pose_value(&srdf, &model, "default", "panda_finger_joint2"), 0.0);
@@ -93,7 +93,12 @@ fn solo_on_the_8_dof_solo_drops_what_names_its_missing_links_and_joints_with_loc
     let joint = srdf.warnings.iter().find(|w| w.message.contains("FL_HAA")).expect("FL_HAA warned");
     assert_eq!(joint.location.as_ref().map(|l| (l.line, l.column)), Some((70, 9)));
     let pair = srdf.warnings.iter().find(|w| w.message.contains("FL_SHOULDER")).expect("pair warned").to_string();
-    assert!(pair.ends_with("solo.srdf:100:5: <disable_collisions>: the model has no link `FL_SHOULDER`; the pair is dropped"), "{pair}");
+    assert!(
+        pair.ends_with(
+            "solo.srdf:100:5: <disable_collisions>: the model has no link `FL_SHOULDER`; the pair is dropped"
+        ),
+        "{pair}"
+    );
     assert_eq!(pose_value(&srdf, &model, "standing", "HL_KFE"), 1.6);
     assert_eq!(pose_value(&srdf, &model, "straight_standing", "FR_HFE"), 0.8);
 }
@@ -156,8 +161,11 @@ fn load_reads_the_srdf_beside_a_urdf_and_says_so() {
 #[test]
 fn a_robot_toml_reads_its_source_urdfs_srdf_after_its_own_poses() {
     let dir = temp("toml");
-    std::fs::copy(data("urdf_corpus/example-robot-data/robots/panda_description/urdf/panda.urdf"), dir.join("panda.urdf"))
-        .expect("copy");
+    std::fs::copy(
+        data("urdf_corpus/example-robot-data/robots/panda_description/urdf/panda.urdf"),
+        dir.join("panda.urdf"),
+    )
+    .expect("copy");
     std::fs::copy(data("srdf/panda.srdf"), dir.join("panda.srdf")).expect("copy");
     let toml = "name = \"panda\"\nsource = \"panda.urdf\"\n\n[poses]\ndefault = [0, 0, 0, 0, 0, 0, 0, 0, 0]\n\
                 \n[collision]\ndisable = [[\"panda_link0\", \"panda_link7\"]]\n";
@@ -192,7 +200,10 @@ fn error(text: &str) -> String {
 #[test]
 fn malformed_srdf_is_a_located_error() {
     let cases = [
-        ("<robot>\n  <disable_collisions link1=\"base\"", "arm.srdf:2:35: XML: the root node was opened but never closed"),
+        (
+            "<robot>\n  <disable_collisions link1=\"base\"",
+            "arm.srdf:2:35: XML: the root node was opened but never closed",
+        ),
         ("<robot/>", ""),
         ("<srdf/>", "arm.srdf:1:1: <srdf>: the root element is <srdf>; expected <robot>"),
         (

@@ -105,7 +105,10 @@ fn primitives_have_their_closed_form_volumes_and_places() {
     let dir = folder("primitives", "");
     let description = load(&dir);
     let shapes = shapes(&description, MeshMode::ConvexHull);
-    assert_eq!(shapes.iter().map(|s| s.link.as_str()).collect::<Vec<_>>(), ["base", "upper", "hand", "lower", "finger"]);
+    assert_eq!(
+        shapes.iter().map(|s| s.link.as_str()).collect::<Vec<_>>(),
+        ["base", "upper", "hand", "lower", "finger"]
+    );
     assert_eq!(shapes.iter().map(|s| s.body).collect::<Vec<_>>(), [0, 1, 1, 2, 3]);
 
     let [base, upper, hand, lower, finger] = &shapes[..] else { panic!("five shapes") };
@@ -165,13 +168,16 @@ fn a_meshs_convex_hull_has_the_volume_of_the_meshs_mass_properties() {
 
     // A real, non-convex part: its hull holds more than the mesh, and measuring the
     // hull's own triangles through the crate's mass properties gives parry's volume.
-    let part = lagrange_test_support::repo_file("assets/cad_samples/urdf_ur5_classic/meshes/ur5/collision/shoulder.stl");
+    let part =
+        lagrange_test_support::repo_file("assets/cad_samples/urdf_ur5_classic/meshes/ur5/collision/shoulder.stl");
     let part = lagrange_cad::mesh::read(&part, Vector3::repeat(1.0)).expect("shoulder.stl");
-    let points: Vec<Vector> = part.positions().iter().map(|p| Vector::new(p.x as f32, p.y as f32, p.z as f32)).collect();
+    let points: Vec<Vector> =
+        part.positions().iter().map(|p| Vector::new(p.x as f32, p.y as f32, p.z as f32)).collect();
     let hull = parry3d::shape::ConvexPolyhedron::from_convex_hull(&points).expect("a solid");
     let (vertices, faces) = hull.to_trimesh();
-    let hull_mesh = TriangleMesh::new(vertices.iter().map(|v| Vector3::new(v.x.into(), v.y.into(), v.z.into())).collect(), faces)
-        .expect("valid");
+    let hull_mesh =
+        TriangleMesh::new(vertices.iter().map(|v| Vector3::new(v.x.into(), v.y.into(), v.z.into())).collect(), faces)
+            .expect("valid");
     let hull_volume = hull_mesh.mass_properties(Amount::Density(1.0)).expect("closed").volume;
     let parry_volume = f64::from(parry3d::shape::Shape::mass_properties(&hull, 1.0).mass());
     assert!(rel(parry_volume, hull_volume) < F32_REL, "parry {parry_volume} vs {hull_volume}");

@@ -56,9 +56,9 @@ fn surface(doc: &Document, path: &[Step], raw: &RawSurface, base: Surface) -> Re
         p.push(Step::Key(key));
         p
     };
-    let friction = raw
-        .friction
-        .map_or(Ok(base.friction), |v| number(doc, &at("friction"), v, "friction coefficient", "", Rule::NonNegative))?;
+    let friction = raw.friction.map_or(Ok(base.friction), |v| {
+        number(doc, &at("friction"), v, "friction coefficient", "", Rule::NonNegative)
+    })?;
     let restitution = raw.restitution.map_or(Ok(base.restitution), |v| {
         number(doc, &at("restitution"), v, "coefficient of restitution", "", Rule::UnitInterval)
     })?;

@@ -17,7 +17,9 @@ pub enum CollisionError {
         link: String,
     },
     /// A mesh whose vertices span no volume (flat or a line) has no convex hull.
-    #[error("mesh {file} (link `{link}`): its vertices span no volume, so it has no convex hull; expected a solid, or the triangle-mesh mode")]
+    #[error(
+        "mesh {file} (link `{link}`): its vertices span no volume, so it has no convex hull; expected a solid, or the triangle-mesh mode"
+    )]
     FlatHull {
         /// The mesh file.
         file: String,

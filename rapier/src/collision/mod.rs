@@ -24,6 +24,6 @@ mod pose;
 mod shapes;
 
 pub use error::CollisionError;
-pub use pairs::{CollisionPairs, Exclusion, ExcludedPair, collision_pairs};
+pub use pairs::{CollisionPairs, ExcludedPair, Exclusion, collision_pairs};
 pub use pose::{body_radii, world_poses};
 pub use shapes::{BodyShape, MeshMode, body_shapes};

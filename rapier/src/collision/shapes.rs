@@ -72,7 +72,12 @@ impl std::fmt::Debug for BodyShape {
 /// refuses ([`CollisionError::TriMesh`]), a shape on a link the model lacks
 /// ([`CollisionError::UnknownLink`]).
 pub fn body_shapes(robot: &Robot, collision: &Collision, mode: MeshMode) -> Result<Vec<BodyShape>, CollisionError> {
-    robot.collisions.iter().enumerate().map(|(index, geometry)| body_shape(robot, collision, index, geometry, mode)).collect()
+    robot
+        .collisions
+        .iter()
+        .enumerate()
+        .map(|(index, geometry)| body_shape(robot, collision, index, geometry, mode))
+        .collect()
 }
 
 fn body_shape(
@@ -124,9 +129,8 @@ fn parry_shape(geometry: &LinkGeometry, mode: MeshMode) -> Result<(SharedShape, 
             match mode {
                 MeshMode::ConvexHull => SharedShape::convex_hull(&points)
                     .ok_or_else(|| CollisionError::FlatHull { file: file(), link: link() })?,
-                MeshMode::TriMesh => SharedShape::trimesh(points, mesh.triangles().to_vec()).map_err(|e| {
-                    CollisionError::TriMesh { file: file(), link: link(), message: e.to_string() }
-                })?,
+                MeshMode::TriMesh => SharedShape::trimesh(points, mesh.triangles().to_vec())
+                    .map_err(|e| CollisionError::TriMesh { file: file(), link: link(), message: e.to_string() })?,
             }
         }
     };
