@@ -103,19 +103,20 @@ fn solo_on_the_8_dof_solo_drops_what_names_its_missing_links_and_joints_with_loc
     assert_eq!(pose_value(&srdf, &model, "straight_standing", "FR_HFE"), 0.8);
 }
 
-/// A folder under the temp directory, emptied.
-fn temp(name: &str) -> PathBuf {
+/// A folder under the temp directory, emptied, with the `subfolders`.
+fn temp(name: &str, subfolders: &[&str]) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("lagrange_srdf_{name}_{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
+    for sub in subfolders {
+        std::fs::create_dir_all(dir.join(sub)).expect("temp folder");
+    }
     std::fs::create_dir_all(&dir).expect("temp folder");
     dir
 }
 
 #[test]
 fn an_srdf_is_found_beside_its_urdf_or_in_the_packages_srdf_folder() {
-    let dir = temp("beside");
-    std::fs::create_dir_all(dir.join("robots")).expect("robots");
-    std::fs::create_dir_all(dir.join("srdf")).expect("srdf");
+    let dir = temp("beside", &["robots", "srdf"]);
     let urdf = dir.join("robots/arm.urdf");
     assert_eq!(srdf::beside(&urdf), None);
     std::fs::write(dir.join("srdf/arm.srdf"), "<robot/>").expect("write");
@@ -129,9 +130,7 @@ fn an_srdf_is_found_beside_its_urdf_or_in_the_packages_srdf_folder() {
 
 #[test]
 fn load_reads_the_srdf_beside_a_urdf_and_says_so() {
-    let dir = temp("load");
-    std::fs::create_dir_all(dir.join("urdf")).expect("urdf");
-    std::fs::create_dir_all(dir.join("srdf")).expect("srdf");
+    let dir = temp("load", &["urdf", "srdf"]);
     let urdf = dir.join("urdf/panda.urdf");
     std::fs::copy(data("urdf_corpus/example-robot-data/robots/panda_description/urdf/panda.urdf"), &urdf)
         .expect("copy");
@@ -160,7 +159,7 @@ fn load_reads_the_srdf_beside_a_urdf_and_says_so() {
 
 #[test]
 fn a_robot_toml_reads_its_source_urdfs_srdf_after_its_own_poses() {
-    let dir = temp("toml");
+    let dir = temp("toml", &[]);
     std::fs::copy(
         data("urdf_corpus/example-robot-data/robots/panda_description/urdf/panda.urdf"),
         dir.join("panda.urdf"),

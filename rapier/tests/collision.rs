@@ -75,6 +75,14 @@ fn load(dir: &Path) -> Description {
     lagrange_cad::load(&dir.join("collider.robot.toml"), &Default::default()).expect("loads")
 }
 
+/// The sample of [`folder`] loaded, and its shapes with convex hulls.
+fn loaded(name: &str, collision: &str) -> (PathBuf, Description, Vec<BodyShape>) {
+    let dir = folder(name, collision);
+    let description = load(&dir);
+    let shapes = shapes(&description, MeshMode::ConvexHull);
+    (dir, description, shapes)
+}
+
 fn shapes(description: &Description, mode: MeshMode) -> Vec<BodyShape> {
     body_shapes(&description.robot, &description.collision, mode).expect("shapes")
 }
@@ -102,9 +110,7 @@ fn assert_translation(x: &Transform, want: [f64; 3]) {
 
 #[test]
 fn primitives_have_their_closed_form_volumes_and_places() {
-    let dir = folder("primitives", "");
-    let description = load(&dir);
-    let shapes = shapes(&description, MeshMode::ConvexHull);
+    let (dir, description, shapes) = loaded("primitives", "");
     assert_eq!(
         shapes.iter().map(|s| s.link.as_str()).collect::<Vec<_>>(),
         ["base", "upper", "hand", "lower", "finger"]
@@ -188,9 +194,7 @@ fn a_meshs_convex_hull_has_the_volume_of_the_meshs_mass_properties() {
 
 #[test]
 fn shapes_are_placed_in_the_world_from_the_body_poses() {
-    let dir = folder("poses", "");
-    let description = load(&dir);
-    let shapes = shapes(&description, MeshMode::ConvexHull);
+    let (dir, description, shapes) = loaded("poses", "");
     let model = description.model();
     let mut data = Data::new(model);
     let q = DVector::from_vec(vec![0.4, -0.9, 1.3]);
@@ -210,9 +214,7 @@ fn shapes_are_placed_in_the_world_from_the_body_poses() {
 
 #[test]
 fn a_bodys_radius_holds_all_its_shapes() {
-    let dir = folder("radii", "");
-    let description = load(&dir);
-    let shapes = shapes(&description, MeshMode::ConvexHull);
+    let (dir, description, shapes) = loaded("radii", "");
     let radii = body_radii(description.model().n_bodies(), &shapes);
     // Body 1: the cylinder reaches 0.5 m up its axis (and 0.05 across); the sphere
     // √(0.1² + 0.5²) + 0.07 m from the origin. parry's bounding spheres are about the
@@ -265,9 +267,8 @@ fn pairs_joined_by_a_joint_or_wholly_disabled_are_not_tested() {
 
 #[test]
 fn surfaces_come_from_the_collision_table() {
-    let dir = folder("surfaces", "friction = 0.5\n[collision.link.finger]\nrestitution = 0.25\n");
-    let description = load(&dir);
-    let shapes = shapes(&description, MeshMode::ConvexHull);
+    let (dir, description, shapes) =
+        loaded("surfaces", "friction = 0.5\n[collision.link.finger]\nrestitution = 0.25\n");
     assert_eq!(shapes[0].surface, Surface { friction: 0.5, restitution: 0.0 });
     assert_eq!(shapes[4].surface, Surface { friction: 0.5, restitution: 0.25 });
     let _ = std::fs::remove_dir_all(dir);
