@@ -64,8 +64,8 @@ impl DisabledPair {
 /// not listed here.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Collision {
-    /// Pairs of links never tested, in file order (SRDF pairs first, then the
-    /// robot.toml's); a pair may be listed by both.
+    /// Pairs of links never tested, in file order (a robot.toml's first, then its
+    /// SRDF's); a pair may be listed by both.
     pub disabled: Vec<DisabledPair>,
     /// The surface of every link that `surfaces` does not name (a robot.toml's
     /// `[collision] friction`, `restitution`; else [`Surface::DEFAULT`]).

@@ -166,7 +166,7 @@ fn write_collision(out: &mut String, loaded: &Description) {
         let _ = writeln!(out, "\nCollision shapes: none");
         return;
     }
-    let _ = writeln!(out, "\nCollision shapes ({}, link frame sizes in m):", shapes.len());
+    let _ = writeln!(out, "\nCollision shapes ({}, sizes in m):", shapes.len());
     let width = shapes.iter().map(|s| s.link.chars().count()).max().unwrap_or(0);
     for shape in shapes {
         let surface = loaded.collision.surface(&shape.link);

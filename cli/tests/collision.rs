@@ -58,7 +58,7 @@ fn inspect_lists_shapes_surfaces_and_the_pairs_not_tested_with_their_source() {
     let stdout = text(&out.stdout);
     let srdf = dir.join("arm.srdf");
     let want = format!(
-        "Collision shapes (4, link frame sizes in m):
+        "Collision shapes (4, sizes in m):
   base   box 0.4 × 0.3 × 0.1; friction 0.8, restitution 0
   upper  cylinder radius 0.05, length 0.5 (along z); friction 0.8, restitution 0
   lower  sphere radius 0.07; friction 0.3, restitution 0.5
