@@ -4,6 +4,8 @@
 
 use std::path::PathBuf;
 
+use lagrange::{FrameKind, Model};
+
 /// The surface of a link's collision shapes, for contact.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Surface {
@@ -84,6 +86,12 @@ impl Collision {
     pub fn disabled_pair(&self, a: &str, b: &str) -> Option<&DisabledPair> {
         self.disabled.iter().find(|pair| pair.is(a, b))
     }
+}
+
+/// The names of `model`'s links (those merged through fixed joints too), in frame order:
+/// what disabled pairs and surfaces may name.
+pub(crate) fn link_names(model: &Model) -> impl Iterator<Item = &str> {
+    model.frames().iter().filter(|f| f.kind == FrameKind::Link).map(|f| f.name.as_str())
 }
 
 #[cfg(test)]

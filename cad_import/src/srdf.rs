@@ -23,7 +23,7 @@ use lagrange::{FrameKind, Model};
 use nalgebra::DVector;
 use roxmltree::Node;
 
-use crate::collision::{DisabledPair, PairSource};
+use crate::collision::{DisabledPair, PairSource, link_names};
 use crate::model_folder::lexically_normal;
 use crate::urdf::xml::{Reader, children, tag};
 use crate::xml_document::{DEFAULT_MAX_FILE_SIZE, read_text};
@@ -161,7 +161,7 @@ pub fn parse_str(text: &str, file: &Path, model: &Model) -> Result<Srdf, ImportE
         r.expect_only(node, &["link1", "link2", "reason"], &[], &[]);
         let link1 = r.required_attribute(node, "link1")?;
         let link2 = r.required_attribute(node, "link2")?;
-        let unknown: Vec<&str> = [link1, link2].into_iter().filter(|l| !is_link(model, l)).collect();
+        let unknown: Vec<&str> = [link1, link2].into_iter().filter(|l| !link_names(model).any(|n| n == *l)).collect();
         if unknown.is_empty() {
             let reason = node.attribute("reason").unwrap_or("").to_string();
             let source = PairSource::Srdf { file: file.to_path_buf(), reason };
@@ -199,11 +199,6 @@ fn group_state(r: &mut Reader, node: Node, model: &Model) -> Result<GroupState, 
         r.warn(joint, WarningKind::UnknownName, message);
     }
     Ok(GroupState { name, group, joints })
-}
-
-/// Whether `model` has a link called `name` (merged through a fixed joint or not).
-fn is_link(model: &Model, name: &str) -> bool {
-    model.frames().iter().any(|f| f.kind == FrameKind::Link && f.name == name)
 }
 
 /// Reads the SRDF at `path` against `description`'s model and adds what it says: its

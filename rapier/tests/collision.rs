@@ -285,3 +285,15 @@ fn a_missing_mesh_is_an_error_naming_the_file_and_the_link() {
     assert!(message.contains("octahedron.obj") && message.contains("link `lower`"), "{message}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn a_flat_mesh_has_no_convex_hull_but_is_a_triangle_mesh() {
+    let dir = folder("flat", "");
+    std::fs::write(dir.join("octahedron.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n").expect("mesh");
+    let description = load(&dir);
+    let error = body_shapes(&description.robot, &description.collision, MeshMode::ConvexHull).expect_err("flat");
+    assert!(matches!(&error, CollisionError::FlatHull { link, .. } if link == "lower"), "{error:?}");
+    let shapes = body_shapes(&description.robot, &description.collision, MeshMode::TriMesh).expect("a triangle mesh");
+    assert_eq!(shapes[3].shape.as_trimesh().map(|t| t.indices().len()), Some(2));
+    let _ = std::fs::remove_dir_all(dir);
+}

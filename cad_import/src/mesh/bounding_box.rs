@@ -39,6 +39,13 @@ impl BoundingBox {
         self.size().norm()
     }
 
+    /// Whether `volume` \[m³\] is a volume at all for a solid of this size: above
+    /// single precision's resolution of it (1e-6 × the diagonal³); a flat or
+    /// degenerate mesh encloses less.
+    pub fn resolves_volume(&self, volume: f64) -> bool {
+        volume > 1e-6 * self.diagonal().powi(3)
+    }
+
     /// Whether `p` \[m\] lies inside the box grown by `margin` \[m\] on every side.
     pub fn contains(&self, p: &Vector3<f64>, margin: f64) -> bool {
         (0..3).all(|k| p[k] >= self.min[k] - margin && p[k] <= self.max[k] + margin)

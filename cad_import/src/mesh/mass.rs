@@ -77,8 +77,7 @@ impl TriangleMesh {
         }
         let volume = self.signed_volume().abs();
         let Some(bounds) = self.bounding_box() else { return Err(MeshProblem::Empty) };
-        // A volume below single precision's resolution of the part's size is none.
-        if volume.is_nan() || volume <= 1e-6 * bounds.diagonal().powi(3) {
+        if volume.is_nan() || !bounds.resolves_volume(volume) {
             return Err(MeshProblem::ZeroVolume);
         }
         let centre = bounds.center();

@@ -1,11 +1,12 @@
 //! `[collision]` → the description's [`Collision`]: disabled link pairs and link
 //! surfaces, every link name checked against the model.
 
-use lagrange::{FrameKind, Model};
+use lagrange::Model;
 
 use super::checks::{Rule, bad_value, number};
 use super::document::{Document, Step};
 use super::raw::{RawCollision, RawSurface};
+use crate::collision::link_names;
 use crate::{Collision, DisabledPair, ImportError, PairSource, Surface};
 
 /// The collision settings `table` gives for `model` (the defaults without one).
@@ -15,8 +16,7 @@ use crate::{Collision, DisabledPair, ImportError, PairSource, Surface};
 /// outside \[0, 1\].
 pub(crate) fn collision(doc: &Document, table: Option<&RawCollision>, model: &Model) -> Result<Collision, ImportError> {
     let Some(table) = table else { return Ok(Collision::default()) };
-    let links: Vec<&str> =
-        model.frames().iter().filter(|f| f.kind == FrameKind::Link).map(|f| f.name.as_str()).collect();
+    let links: Vec<&str> = link_names(model).collect();
     let check_link = |path: &[Step], name: &str| {
         if links.contains(&name) {
             return Ok(());

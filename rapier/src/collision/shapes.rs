@@ -9,7 +9,7 @@ use nalgebra::Vector3;
 use parry3d::shape::SharedShape;
 
 use super::CollisionError;
-use crate::convert::{to_real, to_vector};
+use crate::convert::{from_real, to_real, to_vector};
 
 /// How a mesh becomes a parry3d shape.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -127,8 +127,16 @@ fn parry_shape(geometry: &LinkGeometry, mode: MeshMode) -> Result<(SharedShape, 
             let mesh = lagrange_cad::mesh::load(geometry)?.ok_or_else(unresolved)?;
             let points: Vec<_> = mesh.positions().iter().map(to_vector).collect();
             match mode {
-                MeshMode::ConvexHull => SharedShape::convex_hull(&points)
-                    .ok_or_else(|| CollisionError::FlatHull { file: file(), link: link() })?,
+                MeshMode::ConvexHull => {
+                    // parry3d returns a flat polyhedron for coplanar points.
+                    let solid = |hull: &SharedShape| {
+                        let volume = from_real(hull.mass_properties(1.0).mass());
+                        mesh.bounding_box().is_some_and(|b| b.resolves_volume(volume))
+                    };
+                    SharedShape::convex_hull(&points)
+                        .filter(solid)
+                        .ok_or_else(|| CollisionError::FlatHull { file: file(), link: link() })?
+                }
                 MeshMode::TriMesh => SharedShape::trimesh(points, mesh.triangles().to_vec())
                     .map_err(|e| CollisionError::TriMesh { file: file(), link: link(), message: e.to_string() })?,
             }
