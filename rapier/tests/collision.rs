@@ -110,7 +110,7 @@ fn assert_translation(x: &Transform, want: [f64; 3]) {
 
 #[test]
 fn primitives_have_their_closed_form_volumes_and_places() {
-    let (dir, description, shapes) = loaded("primitives", "");
+    let (dir, _, shapes) = loaded("primitives", "");
     assert_eq!(
         shapes.iter().map(|s| s.link.as_str()).collect::<Vec<_>>(),
         ["base", "upper", "hand", "lower", "finger"]
@@ -267,8 +267,7 @@ fn pairs_joined_by_a_joint_or_wholly_disabled_are_not_tested() {
 
 #[test]
 fn surfaces_come_from_the_collision_table() {
-    let (dir, description, shapes) =
-        loaded("surfaces", "friction = 0.5\n[collision.link.finger]\nrestitution = 0.25\n");
+    let (dir, _, shapes) = loaded("surfaces", "friction = 0.5\n[collision.link.finger]\nrestitution = 0.25\n");
     assert_eq!(shapes[0].surface, Surface { friction: 0.5, restitution: 0.0 });
     assert_eq!(shapes[4].surface, Surface { friction: 0.5, restitution: 0.25 });
     let _ = std::fs::remove_dir_all(dir);
