@@ -44,7 +44,9 @@ pub enum WarningKind {
     /// A `*.robot.toml` value replaces a different one its URDF `source` gives
     /// (a transmission's reduction).
     Overridden,
-    /// An element the reader does not know (and that is not in its ignore list).
+    /// An element the reader does not know (and that is not in its ignore list), or
+    /// one it knows but does not read (an SRDF's `<enable_collisions>`; the message
+    /// says why).
     UnknownElement,
     /// An attribute the reader does not know.
     UnknownAttribute,

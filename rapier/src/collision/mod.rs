@@ -15,8 +15,9 @@
 //! | sphere | `Ball` |
 //! | mesh (scale applied) | the convex hull of its vertices ([`MeshMode::ConvexHull`], the default) or the triangle mesh itself ([`MeshMode::TriMesh`]) |
 //!
-//! parry3d computes in `f32`: shapes, poses and volumes are good to about 1e-7
-//! relative (the conversions are those of the rest of the crate).
+//! Placements in a body ([`BodyShape::x_body_shape`]) are composed in `f64`; parry3d
+//! computes in `f32`, so shapes, world poses and volumes are good to about 1e-6
+//! relative (the tests hold volumes to 2e-6 of their closed forms).
 
 mod error;
 mod pairs;

@@ -44,7 +44,7 @@ pub struct BodyShape {
     /// Placement of the parry3d shape's frame in the body's frame (for a cylinder,
     /// with parry's y axis along the description's z axis).
     pub x_body_shape: Transform,
-    /// The shape, in its own frame [m].
+    /// The shape, in its own frame \[m\].
     pub shape: SharedShape,
     /// Friction and restitution of the link's surface.
     pub surface: Surface,
