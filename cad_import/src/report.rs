@@ -44,7 +44,9 @@ pub enum WarningKind {
     /// A `*.robot.toml` value replaces a different one its URDF `source` gives
     /// (a transmission's reduction).
     Overridden,
-    /// An element the reader does not know (and that is not in its ignore list).
+    /// An element the reader does not know (and that is not in its ignore list), or
+    /// one it knows but does not read (an SRDF's `<enable_collisions>`; the message
+    /// says why).
     UnknownElement,
     /// An attribute the reader does not know.
     UnknownAttribute,
@@ -80,6 +82,11 @@ pub enum WarningKind {
     /// An element that says nothing (a `<texture>` without `filename`) was ignored
     /// (a note).
     EmptyElement,
+    /// An SRDF was read with the description (a note naming it and what it gave).
+    SrdfRead,
+    /// An SRDF entry names a link or joint the model does not have, or a fixed joint
+    /// where a moving one is needed; the entry is dropped.
+    UnknownName,
 }
 
 impl WarningKind {
@@ -88,7 +95,7 @@ impl WarningKind {
     /// otherwise (an import warning is never an [`Severity::Error`]).
     pub fn severity(self) -> Severity {
         match self {
-            WarningKind::AxisNormalised | WarningKind::EmptyElement => Severity::Note,
+            WarningKind::AxisNormalised | WarningKind::EmptyElement | WarningKind::SrdfRead => Severity::Note,
             _ => Severity::Warning,
         }
     }

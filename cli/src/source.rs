@@ -23,6 +23,11 @@ pub struct LoadArgs {
     /// [vx vy vz wx wy wz] first, in the root link's axes).
     #[arg(long)]
     pub floating_base: bool,
+    /// Read this SRDF (disabled collision pairs, group states as poses) instead of the
+    /// one beside the URDF (`<stem>.srdf` in its folder or `../srdf/<stem>.srdf`);
+    /// not for `builtin:` robots.
+    #[arg(long, value_name = "FILE")]
+    pub srdf: Option<PathBuf>,
 }
 
 impl LoadArgs {
@@ -50,6 +55,14 @@ pub enum SourceError {
         name: String,
         /// The built-in robots.
         names: &'static [&'static str],
+    },
+    /// `--srdf` was given with a built-in robot, which has no link names from a file.
+    #[error("builtin:{name}: --srdf {}: a built-in robot is not read with an SRDF; expected a URDF, Simscape or robot.toml MODEL", srdf.display())]
+    SrdfWithBuiltin {
+        /// The built-in's name.
+        name: String,
+        /// The SRDF given.
+        srdf: PathBuf,
     },
     /// The repaired model could not be built.
     #[error("the repaired model cannot be built: {0}")]
@@ -81,10 +94,14 @@ fn list(names: &[&str]) -> String {
 /// (told by its contents) or `builtin:NAME`. The caller shows the warnings.
 pub fn load(path: &Path, args: &LoadArgs) -> Result<Description, SourceError> {
     let text = path.to_string_lossy();
-    let description = match text.strip_prefix("builtin:") {
-        Some(name) => Description::builtin(name)
+    let description = match (text.strip_prefix("builtin:"), &args.srdf) {
+        (Some(name), Some(srdf)) => {
+            return Err(SourceError::SrdfWithBuiltin { name: name.to_string(), srdf: srdf.clone() });
+        }
+        (Some(name), None) => Description::builtin(name)
             .ok_or_else(|| SourceError::UnknownBuiltin { name: name.to_string(), names: lagrange::robots::names() })?,
-        None => lagrange_cad::load(path, &args.urdf_options())?,
+        (None, Some(srdf)) => lagrange_cad::load_with_srdf(path, &args.urdf_options(), srdf)?,
+        (None, None) => lagrange_cad::load(path, &args.urdf_options())?,
     };
     if !args.floating_base {
         return Ok(description);
