@@ -47,6 +47,7 @@
 pub mod actuator;
 mod algorithms;
 pub mod configuration;
+pub mod contact;
 mod data;
 pub mod dh;
 pub mod inertia;

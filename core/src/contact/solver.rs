@@ -1,0 +1,268 @@
+//! The contact solve: projected Gauss–Seidel on the Delassus operator with Coulomb
+//! cones, at velocity level, then a position-only correction of the penetration.
+//!
+//! Why projected Gauss–Seidel: it needs no factorisation of the Delassus matrix (which
+//! is singular as soon as a box rests on four corners), it handles the free bodies'
+//! blocks exactly as the robot's, and iterated to a 1e-13 m/s tolerance it reaches the
+//! hard Coulomb solution a sticking or sliding test can tell apart (a relaxed or soft
+//! model cannot). Each contact's 3 × 3 block is solved exactly, then its impulse is
+//! projected on the friction cone (normal impulse ≥ 0, tangential ≤ μ × normal).
+
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+
+use super::{Contact, ContactSettings, ExternalBody, Touches};
+use crate::data::Data;
+use crate::model::Model;
+
+/// A contact with what the solve gave it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactImpulse {
+    /// The contact as detected.
+    pub contact: Contact,
+    /// [N s] impulse on the robot body over the step, world frame (the other side
+    /// receives its opposite).
+    pub impulse: Vector3<f64>,
+    /// \[N\] the mean contact force over the step: `impulse / dt`.
+    pub force: Vector3<f64>,
+}
+
+/// The solver's buffers, sized for the robot and grown (once) to the largest number of
+/// contacts seen, so that a step allocates nothing after the first.
+#[derive(Clone, Debug)]
+pub struct ContactSolver {
+    nv: usize,
+    /// Per contact: the 3 × nv Jacobian of the relative velocity in the contact frame
+    /// (rows normal, tangent 1, tangent 2), row-major.
+    jacobian: Vec<f64>,
+    /// Per contact: D⁻¹ Jᵀ, nv × 3, column-major (the robot's velocity change per unit
+    /// impulse of each row).
+    response: Vec<f64>,
+    /// Per contact: contact frame (columns normal, tangent 1, tangent 2).
+    frames: Vec<Matrix3<f64>>,
+    /// Per contact: the inverse of its 3 × 3 Delassus block.
+    block_inverse: Vec<Matrix3<f64>>,
+    /// Per contact: the accumulated impulse in the contact frame.
+    lambda: Vec<Vector3<f64>>,
+    /// Per contact: the normal velocity it must reach (≥), from restitution and gaps.
+    target: Vec<f64>,
+    /// The contacts of the last solve, with their impulses.
+    pub(crate) results: Vec<ContactImpulse>,
+    factor: DMatrix<f64>,
+    column: DVector<f64>,
+    /// \[m/s\] a robot velocity change (the position correction's).
+    pub(crate) pseudo_velocity: DVector<f64>,
+}
+
+impl ContactSolver {
+    /// Buffers for `model`.
+    pub fn new(model: &Model) -> Self {
+        let nv = model.nv();
+        Self {
+            nv,
+            jacobian: Vec::new(),
+            response: Vec::new(),
+            frames: Vec::new(),
+            block_inverse: Vec::new(),
+            lambda: Vec::new(),
+            target: Vec::new(),
+            results: Vec::new(),
+            factor: DMatrix::zeros(nv, nv),
+            column: DVector::zeros(nv),
+            pseudo_velocity: DVector::zeros(nv),
+        }
+    }
+
+    /// The contacts of the last solve with their impulses and forces.
+    pub fn results(&self) -> &[ContactImpulse] {
+        &self.results
+    }
+
+    /// Prepares `contacts` at the configuration whose poses and mass matrix are in
+    /// `data` (after [`crate::crba`]): contact frames, Jacobians, the robot's responses
+    /// and the Delassus blocks. `bodies` are the free bodies contacts may touch.
+    pub(crate) fn prepare(&mut self, model: &Model, data: &mut Data, contacts: &[Contact], bodies: &[ExternalBody]) {
+        let (m, nv) = (contacts.len(), self.nv);
+        self.jacobian.resize(3 * nv * m, 0.0);
+        self.response.resize(3 * nv * m, 0.0);
+        self.frames.resize(m, Matrix3::identity());
+        self.block_inverse.resize(m, Matrix3::identity());
+        self.lambda.clear();
+        self.lambda.resize(m, Vector3::zeros());
+        self.target.resize(m, 0.0);
+        self.results.clear();
+        self.factor.copy_from(&data.mass_matrix);
+        let factor = std::mem::take(&mut self.factor);
+        let cholesky = nalgebra::Cholesky::new(factor);
+        for (c, contact) in contacts.iter().enumerate() {
+            let frame = contact_frame(&contact.normal);
+            self.frames[c] = frame;
+            // Relative velocity of the robot's point with respect to the other side.
+            let rows = &mut self.jacobian[3 * nv * c..3 * nv * (c + 1)];
+            rows.fill(0.0);
+            for (body, sign) in [(contact.body, 1.0), (other_robot_body(contact), -1.0)] {
+                if body == 0 {
+                    continue;
+                }
+                crate::point_jacobian(model, data, body, &contact.point);
+                for k in 0..nv {
+                    let linear: Vector3<f64> = data.jacobian.fixed_view::<3, 1>(0, k).into_owned();
+                    let local = frame.tr_mul(&linear) * sign;
+                    for r in 0..3 {
+                        rows[r * nv + k] += local[r];
+                    }
+                }
+            }
+            for r in 0..3 {
+                for k in 0..nv {
+                    self.column[k] = rows[r * nv + k];
+                }
+                match &cholesky {
+                    Some(ch) => ch.solve_mut(&mut self.column),
+                    None => self.column.fill(f64::NAN),
+                }
+                self.response[3 * nv * c + r * nv..3 * nv * c + (r + 1) * nv].copy_from_slice(self.column.as_slice());
+            }
+        }
+        self.factor = cholesky.map_or_else(|| DMatrix::zeros(nv, nv), |ch| ch.unpack());
+        for c in 0..m {
+            let mut block = Matrix3::zeros();
+            for r in 0..3 {
+                for s in 0..3 {
+                    block[(r, s)] = self.row(c, r).iter().zip(self.response_column(c, s)).map(|(a, b)| a * b).sum();
+                }
+            }
+            if let Touches::External(e) = contacts[c].touches {
+                block += self.frames[c].transpose() * body_block(&bodies[e], &contacts[c].point) * self.frames[c];
+            }
+            self.block_inverse[c] = block.try_inverse().unwrap_or_else(Matrix3::zeros);
+        }
+    }
+
+    /// Solves the velocity-level problem: each contact's normal velocity reaches at
+    /// least its target (`targets`, [m/s]), within its friction cone, by impulses that
+    /// change `qd` and the bodies' velocities. Returns the number of sweeps.
+    pub(crate) fn solve_velocities(
+        &mut self,
+        contacts: &[Contact],
+        qd: &mut DVector<f64>,
+        bodies: &mut [ExternalBody],
+        settings: &ContactSettings,
+        friction: bool,
+    ) -> usize {
+        for sweep in 1..=settings.max_iterations {
+            let mut largest = 0.0_f64;
+            for (c, contact) in contacts.iter().enumerate() {
+                let u = self.relative_velocity(c, contact, qd, bodies);
+                let wanted = Vector3::new(self.target[c] - u.x, -u.y, -u.z);
+                let old = self.lambda[c];
+                let mut new = old + self.block_inverse[c] * wanted;
+                new = project(&new, if friction { contact.friction } else { 0.0 });
+                let delta = new - old;
+                self.lambda[c] = new;
+                self.apply(c, contact, &delta, qd, bodies);
+                largest = largest.max((self.relative_velocity(c, contact, qd, bodies) - u).amax());
+            }
+            if largest < settings.tolerance {
+                return sweep;
+            }
+        }
+        settings.max_iterations
+    }
+
+    /// The accumulated impulse of contact `c` in world axes [N s].
+    pub(crate) fn world_impulse(&self, c: usize) -> Vector3<f64> {
+        self.frames[c] * self.lambda[c]
+    }
+
+    /// Sets contact `c`'s normal-velocity target [m/s].
+    pub(crate) fn set_target(&mut self, c: usize, target: f64) {
+        self.target[c] = target;
+    }
+
+    /// Forgets the accumulated impulses (before a second solve on the same contacts).
+    pub(crate) fn reset_impulses(&mut self) {
+        self.lambda.iter_mut().for_each(|l| *l = Vector3::zeros());
+    }
+
+    /// [m/s] relative velocity of contact `c` in its frame (normal, tangents).
+    pub(crate) fn relative_velocity(
+        &self,
+        c: usize,
+        contact: &Contact,
+        qd: &DVector<f64>,
+        bodies: &[ExternalBody],
+    ) -> Vector3<f64> {
+        let mut u = Vector3::from_fn(|r, _| self.row(c, r).iter().zip(qd.iter()).map(|(a, b)| a * b).sum());
+        if let Touches::External(e) = contact.touches {
+            u -= self.frames[c].tr_mul(&bodies[e].point_velocity(&contact.point));
+        }
+        u
+    }
+
+    fn apply(
+        &self,
+        c: usize,
+        contact: &Contact,
+        delta: &Vector3<f64>,
+        qd: &mut DVector<f64>,
+        bodies: &mut [ExternalBody],
+    ) {
+        for s in 0..3 {
+            if delta[s] != 0.0 {
+                for (v, r) in qd.iter_mut().zip(self.response_column(c, s)) {
+                    *v += r * delta[s];
+                }
+            }
+        }
+        if let Touches::External(e) = contact.touches {
+            bodies[e].apply_impulse(&-(self.frames[c] * delta), &contact.point);
+        }
+    }
+
+    fn row(&self, c: usize, r: usize) -> &[f64] {
+        let start = 3 * self.nv * c + r * self.nv;
+        &self.jacobian[start..start + self.nv]
+    }
+
+    fn response_column(&self, c: usize, s: usize) -> &[f64] {
+        let start = 3 * self.nv * c + s * self.nv;
+        &self.response[start..start + self.nv]
+    }
+}
+
+/// The robot body on the other side of a self-contact (0 when there is none).
+fn other_robot_body(contact: &Contact) -> usize {
+    match contact.touches {
+        Touches::Robot(b) => b,
+        _ => 0,
+    }
+}
+
+/// [m/(N s)] a free body's point-velocity change per unit impulse at `p`, world axes:
+/// `I/m − [r]× I⁻¹ [r]×`.
+fn body_block(body: &ExternalBody, p: &Vector3<f64>) -> Matrix3<f64> {
+    if !body.mass.is_finite() {
+        return Matrix3::zeros();
+    }
+    let r = crate::spatial::skew(&(p - body.center_of_mass));
+    Matrix3::identity() / body.mass - r * body.inverse_inertia() * r
+}
+
+/// A right-handed frame whose first column is the unit normal `n`.
+fn contact_frame(n: &Vector3<f64>) -> Matrix3<f64> {
+    let helper = if n.x.abs() < 0.6 { Vector3::x() } else { Vector3::y() };
+    let t1 = n.cross(&helper).normalize();
+    let t2 = n.cross(&t1);
+    Matrix3::from_columns(&[*n, t1, t2])
+}
+
+/// The impulse `lambda` (normal, tangents) projected on the cone of friction `mu`:
+/// normal ≥ 0, |tangential| ≤ μ normal (radially).
+fn project(lambda: &Vector3<f64>, mu: f64) -> Vector3<f64> {
+    let normal = lambda.x.max(0.0);
+    let tangent = nalgebra::Vector2::new(lambda.y, lambda.z);
+    let limit = mu * normal;
+    let norm = tangent.norm();
+    let tangent = if norm > limit { tangent * (limit / norm) } else { tangent };
+    Vector3::new(normal, tangent.x, tangent.y)
+}
