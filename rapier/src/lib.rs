@@ -96,6 +96,7 @@
 
 pub mod collision;
 pub mod compare;
+pub mod contact;
 mod convert;
 mod error;
 mod joint;
