@@ -20,7 +20,8 @@ use crate::convert::{from_real, from_vector, to_pose};
 pub struct RobotDetector {
     shapes: Vec<BodyShape>,
     n_bodies: usize,
-    /// Pairs of shape indices (on two bodies the collision pairs test).
+    /// Pairs of shape indices `[i, j]` on bodies `a < b` that the collision pairs test;
+    /// contacts are on body `b`, touching `a` (`Static` when `a` is the world).
     self_pairs: Vec<[usize; 2]>,
     ground: Option<Ground>,
     /// The ground as a parry half-space, for shapes without a support feature.
@@ -66,7 +67,7 @@ impl RobotDetector {
         for (i, a) in shapes.iter().enumerate() {
             for (j, b) in shapes.iter().enumerate() {
                 if tested.contains(&[a.body, b.body]) {
-                    narrow::check_supported(&*a.shape, &*b.shape)?;
+                    narrow::check_supported(&*b.shape, &*a.shape)?;
                     self_pairs.push([i, j]);
                 }
             }
@@ -118,7 +119,9 @@ impl RobotDetector {
         if let Some(g) = &ground {
             check_surface(&g.surface)?;
             if !g.height.is_finite() {
-                return Err(ContactError::Coefficient { what: "ground height", value: g.height, range: "(-∞, ∞) m" });
+                return Err(ContactError::Coefficient {
+                    what: "ground height", value: g.height, range: "(-∞, ∞) m"
+                });
             }
         }
         self.ground = ground;
@@ -185,8 +188,12 @@ impl ContactDetector for RobotDetector {
         }
         let ground_pose = self.ground.map(|g| Pose::translation(0.0, 0.0, g.height as f32));
         for (k, shape) in self.shapes.iter().enumerate() {
-            let robot = RobotSide { body: shape.body, shape: &*shape.shape, pose: &self.poses[k], surface: shape.surface };
-            if let (Some(ground), Some(pose)) = (&self.ground, &ground_pose) {
+            let robot =
+                RobotSide { body: shape.body, shape: &*shape.shape, pose: &self.poses[k], surface: shape.surface };
+            // The world's own shapes (body 0) cannot touch the immovable ground and
+            // static shapes: only free bodies meet them.
+            let moves = shape.body != 0;
+            if let (true, Some(ground), Some(pose)) = (moves, &self.ground, &ground_pose) {
                 let lowest = from_real(self.spheres[k].center.z - self.spheres[k].radius);
                 if lowest <= ground.height + margin
                     && !ground.contacts(shape, &self.x_world_shape[k], margin, &mut self.feature, contacts)
@@ -200,10 +207,11 @@ impl ContactDetector for RobotDetector {
                     narrow::contacts(&mut self.ground_caches[k], &robot, &other, margin, contacts);
                 }
             }
-            for (s, world) in self.statics.iter().enumerate() {
+            for (s, world) in self.statics.iter().enumerate().filter(|_| moves) {
                 let pose = &self.static_poses[s];
                 if near(&self.spheres[k], &world.shape.compute_bounding_sphere(pose), reach) {
-                    let other = OtherSide { touches: Touches::Static, shape: &*world.shape, pose, surface: world.surface };
+                    let other =
+                        OtherSide { touches: Touches::Static, shape: &*world.shape, pose, surface: world.surface };
                     let cache = &mut self.static_caches[k * self.statics.len() + s];
                     narrow::contacts(cache, &robot, &other, margin, contacts);
                 }
@@ -219,14 +227,16 @@ impl ContactDetector for RobotDetector {
             }
         }
         for (pair, cache) in self.self_pairs.iter().zip(&mut self.self_caches) {
+            // The robot side is the higher body `b` of the pair; the lower one may be the
+            // world (body 0), which does not move.
             let [i, j] = *pair;
             if !near(&self.spheres[i], &self.spheres[j], reach) {
                 continue;
             }
             let (a, b) = (&self.shapes[i], &self.shapes[j]);
-            let robot = RobotSide { body: a.body, shape: &*a.shape, pose: &self.poses[i], surface: a.surface };
-            let other =
-                OtherSide { touches: Touches::Robot(b.body), shape: &*b.shape, pose: &self.poses[j], surface: b.surface };
+            let robot = RobotSide { body: b.body, shape: &*b.shape, pose: &self.poses[j], surface: b.surface };
+            let touches = if a.body == 0 { Touches::Static } else { Touches::Robot(a.body) };
+            let other = OtherSide { touches, shape: &*a.shape, pose: &self.poses[i], surface: a.surface };
             narrow::contacts(cache, &robot, &other, margin, contacts);
         }
     }

@@ -11,7 +11,9 @@ pub enum ContactError {
     #[error(transparent)]
     Collision(#[from] CollisionError),
     /// parry3d has no contact manifold for this pair of shape types.
-    #[error("parry3d computes no contact manifold between a {first} and a {second}; expected convex shapes, triangle meshes or compounds")]
+    #[error(
+        "parry3d computes no contact manifold between a {first} and a {second}; expected convex shapes, triangle meshes or compounds"
+    )]
     Unsupported {
         /// The robot's shape type (parry's name).
         first: String,

@@ -38,12 +38,12 @@ pub(super) struct OtherSide<'a> {
 pub(super) fn check_supported(first: &dyn Shape, second: &dyn Shape) -> Result<(), ContactError> {
     let mut cache = PairCache::default();
     let far = Pose::translation(1e3, 0.0, 0.0);
-    DefaultQueryDispatcher.contact_manifolds(&far, first, second, 0.0, &mut cache.manifolds, &mut cache.workspace).map_err(
-        |_| ContactError::Unsupported {
+    DefaultQueryDispatcher
+        .contact_manifolds(&far, first, second, 0.0, &mut cache.manifolds, &mut cache.workspace)
+        .map_err(|_| ContactError::Unsupported {
             first: format!("{:?}", first.shape_type()),
             second: format!("{:?}", second.shape_type()),
-        },
-    )
+        })
 }
 
 /// Appends the contacts between `robot` and `other` within `margin` \[m\] (parry's
