@@ -3,7 +3,7 @@
 
 use lagrange::Transform;
 use nalgebra::{DVector, Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
-use rapier3d::math::{Pose, Real, Rotation, Vector};
+use rapier3d::math::{Matrix, Pose, Real, Rotation, Vector};
 use rapier3d::na::DVectorView;
 
 /// A vector [any unit] in rapier's `f32`.
@@ -14,6 +14,11 @@ pub(crate) fn to_vector(v: &Vector3<f64>) -> Vector {
 /// A rapier vector back in `f64`.
 pub(crate) fn from_vector(v: Vector) -> Vector3<f64> {
     Vector3::new(v.x as f64, v.y as f64, v.z as f64)
+}
+
+/// A rapier 3 × 3 matrix (an inertia tensor) back in `f64`.
+pub(crate) fn from_matrix(m: &Matrix) -> Matrix3<f64> {
+    Matrix3::from_fn(|r, c| m.col(c)[r] as f64)
 }
 
 /// A rotation matrix as rapier's unit quaternion (computed in `f64`, then rounded).

@@ -103,6 +103,7 @@ mod joint;
 mod mass;
 mod options;
 mod robot;
+pub mod world;
 
 pub use error::RapierError;
 pub use mass::{InertiaFloor, PRINCIPAL_MOMENT_FLOOR};

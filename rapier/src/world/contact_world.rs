@@ -1,0 +1,263 @@
+//! The world: robots stepped by Lagrange, free bodies by rapier, coupled by contacts.
+
+use lagrange::Transform;
+use lagrange::contact::ExternalBody;
+use lagrange::simulate::{SimState, Simulator};
+use nalgebra::{Matrix3, Vector3};
+use rapier3d::dynamics::{RigidBodyBuilder, RigidBodyHandle};
+use rapier3d::geometry::ColliderBuilder;
+use rapier3d::pipeline::PhysicsWorld;
+use parry3d::shape::SharedShape;
+
+use super::{FreeBody, WorldError, WorldRobot};
+use crate::contact::{FreeShape, Ground, RobotDetector, WorldShape};
+use crate::convert::{from_matrix, from_pose, from_real, from_vector, to_pose, to_real, to_vector};
+
+/// Robots and rapier rigid bodies stepped together ([module docs](super)).
+pub struct World {
+    physics: PhysicsWorld,
+    robots: Vec<WorldRobot>,
+    /// Dynamic bodies, in the order of [`World::add_body`] (their `ExternalBody` index).
+    bodies: Vec<BodyRecord>,
+    /// The bodies as the robots' contact solve sees them (reused every step).
+    external: Vec<ExternalBody>,
+    ground: Option<Ground>,
+    statics: Vec<WorldShape>,
+    /// \[m/s²\] gravity, world frame.
+    gravity: Vector3<f64>,
+    /// \[s\]
+    dt: f64,
+    /// \[s\] simulated time.
+    time: f64,
+}
+
+/// A dynamic body: its rapier handle, shape and mass properties (`f64`, from parry).
+struct BodyRecord {
+    handle: RigidBodyHandle,
+    shape: SharedShape,
+    surface: lagrange_cad::Surface,
+    /// \[kg\]
+    mass: f64,
+    /// [kg m²] inertia about the centre of mass, body axes.
+    inertia: Matrix3<f64>,
+    /// \[m\] centre of mass, body frame.
+    com: Vector3<f64>,
+    /// The velocities predicted to the end of the step: \[m/s\] of the centre of mass,
+    /// \[rad/s\].
+    predicted: (Vector3<f64>, Vector3<f64>),
+}
+
+impl World {
+    /// An empty world stepping by `dt` \[s\] under `gravity` \[m/s², world frame\], with
+    /// rapier's default solver settings (4 substeps).
+    pub fn new(dt: f64, gravity: Vector3<f64>) -> Result<Self, WorldError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(WorldError::BadStep { dt });
+        }
+        let mut physics = PhysicsWorld::new();
+        physics.gravity = to_vector(&gravity);
+        physics.integration_parameters.dt = to_real(dt);
+        Ok(Self {
+            physics,
+            robots: Vec::new(),
+            bodies: Vec::new(),
+            external: Vec::new(),
+            ground: None,
+            statics: Vec::new(),
+            gravity,
+            dt,
+            time: 0.0,
+        })
+    }
+
+    /// Adds the ground plane z = `ground.height` (a fixed rapier half-space, and every
+    /// robot's ground). Errors: a surface or height out of range.
+    pub fn set_ground(&mut self, ground: Ground) -> Result<(), WorldError> {
+        for robot in &mut self.robots {
+            robot.detector.set_ground(Some(ground))?;
+        }
+        let x_world_ground = Transform::from_translation(Vector3::new(0.0, 0.0, ground.height));
+        self.insert_fixed(SharedShape::halfspace(parry3d::math::Vector::Z), &x_world_ground, ground.surface);
+        self.ground = Some(ground);
+        Ok(())
+    }
+
+    /// Adds a static shape (a fixed rapier collider, and a static shape of every robot)
+    /// and returns its index. Errors as [`RobotDetector::add_static`].
+    pub fn add_static(&mut self, shape: WorldShape) -> Result<usize, WorldError> {
+        for robot in &mut self.robots {
+            robot.detector.add_static(shape.clone())?;
+        }
+        self.insert_fixed(shape.shape.clone(), &shape.x_world_shape, shape.surface);
+        self.statics.push(shape);
+        Ok(self.statics.len() - 1)
+    }
+
+    fn insert_fixed(&mut self, shape: SharedShape, x_world_shape: &Transform, surface: lagrange_cad::Surface) {
+        let body = self.physics.insert_body(RigidBodyBuilder::fixed().pose(to_pose(x_world_shape)));
+        let collider = ColliderBuilder::new(shape)
+            .friction(to_real(surface.friction))
+            .restitution(to_real(surface.restitution));
+        self.physics.insert_collider(collider, Some(body));
+    }
+
+    /// Adds a dynamic body and returns its index (the one its contacts name,
+    /// `Touches::External(index)`). Errors: a density that is not positive and finite,
+    /// a shape or surface a robot's detector refuses.
+    pub fn add_body(&mut self, body: FreeBody) -> Result<usize, WorldError> {
+        if !(body.density.is_finite() && body.density > 0.0) {
+            return Err(WorldError::BadDensity { density: body.density });
+        }
+        let index = self.bodies.len();
+        let free = FreeShape { body: index, shape: body.shape.clone(), x_world_shape: body.x_world_body, surface: body.surface };
+        for robot in &mut self.robots {
+            robot.detector.add_free(free.clone())?;
+        }
+        let properties = body.shape.mass_properties(to_real(body.density));
+        let rigid = RigidBodyBuilder::dynamic()
+            .pose(to_pose(&body.x_world_body))
+            .linvel(to_vector(&body.linear_velocity))
+            .angvel(to_vector(&body.angular_velocity))
+            .can_sleep(false);
+        let handle = self.physics.insert_body(rigid);
+        let collider = ColliderBuilder::new(body.shape.clone())
+            .density(to_real(body.density))
+            .friction(to_real(body.surface.friction))
+            .restitution(to_real(body.surface.restitution));
+        self.physics.insert_collider(collider, Some(handle));
+        let inertia = from_matrix(&properties.reconstruct_inertia_matrix());
+        self.bodies.push(BodyRecord {
+            handle,
+            shape: body.shape,
+            surface: body.surface,
+            mass: from_real(properties.mass()),
+            inertia,
+            com: from_vector(properties.local_com),
+            predicted: (Vector3::zeros(), Vector3::zeros()),
+        });
+        self.external.push(ExternalBody {
+            mass: from_real(properties.mass()),
+            inertia,
+            center_of_mass: Vector3::zeros(),
+            linear_velocity: Vector3::zeros(),
+            angular_velocity: Vector3::zeros(),
+        });
+        Ok(index)
+    }
+
+    /// Adds a robot: its simulator, its state and its detector, which is given the
+    /// world's ground, static shapes and bodies. Returns its index. Errors: a
+    /// simulator whose step or gravity differ from the world's; a shape the detector
+    /// cannot pair with the world's.
+    pub fn add_robot(
+        &mut self,
+        simulator: Simulator,
+        state: SimState,
+        mut detector: RobotDetector,
+    ) -> Result<usize, WorldError> {
+        let robot = simulator.model().name().to_string();
+        if simulator.dt() != self.dt {
+            return Err(WorldError::StepMismatch { robot, robot_dt: simulator.dt(), world_dt: self.dt });
+        }
+        let gravity = simulator.model().gravity();
+        if (gravity - self.gravity).norm() > 1e-12 * self.gravity.norm().max(1.0) {
+            return Err(WorldError::GravityMismatch { robot, gravity: gravity.into(), world: self.gravity.into() });
+        }
+        detector.set_ground(self.ground)?;
+        for shape in &self.statics {
+            detector.add_static(shape.clone())?;
+        }
+        for (index, body) in self.bodies.iter().enumerate() {
+            let x_world_shape = from_pose(self.physics.bodies[body.handle].position());
+            detector.add_free(FreeShape { body: index, shape: body.shape.clone(), x_world_shape, surface: body.surface })?;
+        }
+        self.robots.push(WorldRobot { simulator, state, detector });
+        Ok(self.robots.len() - 1)
+    }
+
+    /// Steps every robot with its contacts, then rapier ([module docs](super)).
+    /// Errors: a robot's simulator refused the step (its state is left where the
+    /// error found it; the bodies have not moved).
+    pub fn step(&mut self) -> Result<(), WorldError> {
+        let dt = self.dt;
+        for (k, body) in self.bodies.iter_mut().enumerate() {
+            let rigid = &self.physics.bodies[body.handle];
+            let x_world_body = from_pose(rigid.position());
+            let rotation = x_world_body.rotation;
+            let predicted = (from_vector(rigid.linvel()) + self.gravity * dt, from_vector(rigid.angvel()));
+            body.predicted = predicted;
+            self.external[k] = ExternalBody {
+                mass: body.mass,
+                inertia: rotation * body.inertia * rotation.transpose(),
+                center_of_mass: x_world_body.transform_point(&body.com),
+                linear_velocity: predicted.0,
+                angular_velocity: predicted.1,
+            };
+            for robot in &mut self.robots {
+                if let Some(shape) = robot.detector.free_shape_mut(k) {
+                    shape.x_world_shape = x_world_body;
+                }
+            }
+        }
+        for robot in &mut self.robots {
+            robot.simulator.step_with_contacts(&mut robot.state, &mut robot.detector, &mut self.external)?;
+        }
+        for (body, external) in self.bodies.iter().zip(&self.external) {
+            let change = (external.linear_velocity - body.predicted.0, external.angular_velocity - body.predicted.1);
+            if change.0 == Vector3::zeros() && change.1 == Vector3::zeros() {
+                continue;
+            }
+            let rigid = &mut self.physics.bodies[body.handle];
+            let linvel = from_vector(rigid.linvel()) + change.0;
+            let angvel = from_vector(rigid.angvel()) + change.1;
+            rigid.set_linvel(to_vector(&linvel), true);
+            rigid.set_angvel(to_vector(&angvel), true);
+        }
+        self.physics.step();
+        self.time += dt;
+        Ok(())
+    }
+
+    /// \[s\] the world's step.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// \[s\] simulated time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The robots, in the order they were added.
+    pub fn robots(&self) -> &[WorldRobot] {
+        &self.robots
+    }
+
+    /// Robot `r`, to change its commands or state between steps.
+    pub fn robot_mut(&mut self, r: usize) -> Option<&mut WorldRobot> {
+        self.robots.get_mut(r)
+    }
+
+    /// The number of dynamic bodies.
+    pub fn n_bodies(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// Pose of body `k`'s frame in the world (rapier's `f32`, widened), if it exists.
+    pub fn body_pose(&self, k: usize) -> Option<Transform> {
+        self.bodies.get(k).map(|b| from_pose(self.physics.bodies[b.handle].position()))
+    }
+
+    /// Body `k`'s velocities, world frame: \[m/s\] of its centre of mass and \[rad/s\].
+    pub fn body_velocity(&self, k: usize) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        self.bodies.get(k).map(|b| {
+            let rigid = &self.physics.bodies[b.handle];
+            (from_vector(rigid.linvel()), from_vector(rigid.angvel()))
+        })
+    }
+
+    /// \[kg\] body `k`'s mass (parry's, from its shape and density).
+    pub fn body_mass(&self, k: usize) -> Option<f64> {
+        self.bodies.get(k).map(|b| b.mass)
+    }
+}
