@@ -164,6 +164,34 @@ impl RotationRate {
     }
 }
 
+/// Re-expresses the velocity `v` after the configuration moved by `displacement`
+/// (`q ⊕ displacement`) so that a free-flyer's origin keeps its linear velocity and
+/// its angular velocity in world axes, and a spherical joint its angular velocity in
+/// the parent's axes: the body-frame coordinates are rotated into the moved axes.
+/// One-degree-of-freedom joints are left alone. A position correction of a free body
+/// then changes neither its velocity nor, for a body whose centre of mass is its
+/// origin, its momentum.
+pub fn transport_velocity(model: &Model, displacement: &[f64], v: &mut [f64]) {
+    let vector = |x: &[f64], at: usize| Vector3::from_column_slice(&x[at..at + 3]);
+    for (k, joint) in model.joints().iter().enumerate() {
+        let iv = model.idx_v(k);
+        match joint.kind {
+            JointKind::Spherical => {
+                let r = exp3(&vector(displacement, iv));
+                let omega = r.inverse() * vector(v, iv);
+                v[iv..iv + 3].copy_from_slice(omega.as_slice());
+            }
+            JointKind::FreeFlyer => {
+                let r = exp3(&vector(displacement, iv + 3)).inverse();
+                let (linear, angular) = (r * vector(v, iv), r * vector(v, iv + 3));
+                v[iv..iv + 3].copy_from_slice(linear.as_slice());
+                v[iv + 3..iv + 6].copy_from_slice(angular.as_slice());
+            }
+            _ => {}
+        }
+    }
+}
+
 /// The quaternion coordinates of joint `kind` whose configuration starts at `iq`.
 pub(crate) fn quaternion_range(kind: JointKind, iq: usize) -> Option<std::ops::Range<usize>> {
     match kind {

@@ -146,3 +146,52 @@ fn simulator_steps_do_not_allocate() {
         assert_eq!(count, 0, "{integrator:?} allocated {count} times in 10 steps");
     }
 }
+
+/// Every body's origin against the plane z = 0 (enough contacts to exercise the solve).
+struct OriginsOnPlane;
+
+impl lagrange::contact::ContactDetector for OriginsOnPlane {
+    fn detect(&mut self, _: &Model, data: &Data, margin: f64, contacts: &mut Vec<lagrange::contact::Contact>) {
+        for (body, x) in data.x_world_body.iter().enumerate().skip(1) {
+            if x.translation.z < margin {
+                contacts.push(lagrange::contact::Contact {
+                    body,
+                    touches: lagrange::contact::Touches::Static,
+                    point: x.translation,
+                    normal: nalgebra::Vector3::z(),
+                    distance: x.translation.z,
+                    friction: 0.8,
+                    restitution: 0.2,
+                });
+            }
+        }
+    }
+}
+
+#[test]
+fn floating_and_contact_steps_do_not_allocate() {
+    use lagrange::simulate::{Integrator, SimState, Simulator};
+    let model = random_floating_tree(5, 6);
+    let mut r = rng(3);
+    for integrator in [Integrator::SemiImplicitEuler, Integrator::Rk4] {
+        let mut sim = Simulator::new(model.clone(), integrator, 1e-3).unwrap();
+        let mut q = random_configuration(&mut r, &model, 0.5);
+        q[2] = 0.05;
+        let mut state = SimState::new(q, random_vector(&mut r, model.nv(), 0.5));
+        let mut detector = OriginsOnPlane;
+        // The first steps size the contact buffers.
+        for _ in 0..50 {
+            sim.step_with_contacts(&mut state, &mut detector, &mut []).unwrap();
+        }
+        let mut touched = 0;
+        let count = allocations_in(|| {
+            for _ in 0..20 {
+                sim.step_with_contacts(&mut state, &mut detector, &mut []).unwrap();
+                touched += sim.contacts().len();
+                sim.step(&mut state).unwrap();
+            }
+        });
+        assert!(touched > 0, "the bodies touch the plane");
+        assert_eq!(count, 0, "{integrator:?} allocated {count} times in 20 contact steps");
+    }
+}

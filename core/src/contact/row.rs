@@ -96,10 +96,20 @@ pub struct ContactSettings {
     pub tolerance: f64,
     /// Largest number of projected Gauss–Seidel sweeps. Default 500.
     pub max_iterations: usize,
+    /// [m/s] impacts slower than this are plastic whatever the restitution, so resting
+    /// contacts do not bounce. Default 0.05 m/s.
+    pub restitution_threshold: f64,
 }
 
 impl Default for ContactSettings {
     fn default() -> Self {
-        Self { margin: 5e-3, slop: 1e-4, correction: 0.2, tolerance: 1e-13, max_iterations: 500 }
+        Self {
+            margin: 5e-3,
+            slop: 1e-4,
+            correction: 0.2,
+            tolerance: 1e-13,
+            max_iterations: 500,
+            restitution_threshold: 0.05,
+        }
     }
 }

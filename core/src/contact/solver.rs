@@ -5,8 +5,9 @@
 //! is singular as soon as a box rests on four corners), it handles the free bodies'
 //! blocks exactly as the robot's, and iterated to a 1e-13 m/s tolerance it reaches the
 //! hard Coulomb solution a sticking or sliding test can tell apart (a relaxed or soft
-//! model cannot). Each contact's 3 × 3 block is solved exactly, then its impulse is
-//! projected on the friction cone (normal impulse ≥ 0, tangential ≤ μ × normal).
+//! model cannot). Each contact in turn: its normal impulse reaches the normal-velocity
+//! target (never pulling), then its tangential impulse steps against the sliding
+//! velocity, projected on the friction disk (|tangential| ≤ μ × normal).
 
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 
@@ -39,8 +40,8 @@ pub struct ContactSolver {
     response: Vec<f64>,
     /// Per contact: contact frame (columns normal, tangent 1, tangent 2).
     frames: Vec<Matrix3<f64>>,
-    /// Per contact: the inverse of its 3 × 3 Delassus block.
-    block_inverse: Vec<Matrix3<f64>>,
+    /// Per contact: its 3 × 3 Delassus block (velocity change per unit impulse).
+    blocks: Vec<Matrix3<f64>>,
     /// Per contact: the accumulated impulse in the contact frame.
     lambda: Vec<Vector3<f64>>,
     /// Per contact: the normal velocity it must reach (≥), from restitution and gaps.
@@ -62,7 +63,7 @@ impl ContactSolver {
             jacobian: Vec::new(),
             response: Vec::new(),
             frames: Vec::new(),
-            block_inverse: Vec::new(),
+            blocks: Vec::new(),
             lambda: Vec::new(),
             target: Vec::new(),
             results: Vec::new(),
@@ -85,7 +86,7 @@ impl ContactSolver {
         self.jacobian.resize(3 * nv * m, 0.0);
         self.response.resize(3 * nv * m, 0.0);
         self.frames.resize(m, Matrix3::identity());
-        self.block_inverse.resize(m, Matrix3::identity());
+        self.blocks.resize(m, Matrix3::identity());
         self.lambda.clear();
         self.lambda.resize(m, Vector3::zeros());
         self.target.resize(m, 0.0);
@@ -124,17 +125,17 @@ impl ContactSolver {
             }
         }
         self.factor = cholesky.map_or_else(|| DMatrix::zeros(nv, nv), |ch| ch.unpack());
-        for c in 0..m {
+        for (c, contact) in contacts.iter().enumerate() {
             let mut block = Matrix3::zeros();
             for r in 0..3 {
                 for s in 0..3 {
                     block[(r, s)] = self.row(c, r).iter().zip(self.response_column(c, s)).map(|(a, b)| a * b).sum();
                 }
             }
-            if let Touches::External(e) = contacts[c].touches {
-                block += self.frames[c].transpose() * body_block(&bodies[e], &contacts[c].point) * self.frames[c];
+            if let Touches::External(e) = contact.touches {
+                block += self.frames[c].transpose() * body_block(&bodies[e], &contact.point) * self.frames[c];
             }
-            self.block_inverse[c] = block.try_inverse().unwrap_or_else(Matrix3::zeros);
+            self.blocks[c] = block;
         }
     }
 
@@ -152,21 +153,48 @@ impl ContactSolver {
         for sweep in 1..=settings.max_iterations {
             let mut largest = 0.0_f64;
             for (c, contact) in contacts.iter().enumerate() {
-                let u = self.relative_velocity(c, contact, qd, bodies);
-                let wanted = Vector3::new(self.target[c] - u.x, -u.y, -u.z);
+                let start = self.relative_velocity(c, contact, qd, bodies);
+                let w = self.blocks[c];
+                // Normal: reach the target, never pull.
                 let old = self.lambda[c];
-                let mut new = old + self.block_inverse[c] * wanted;
-                new = project(&new, if friction { contact.friction } else { 0.0 });
-                let delta = new - old;
-                self.lambda[c] = new;
-                self.apply(c, contact, &delta, qd, bodies);
-                largest = largest.max((self.relative_velocity(c, contact, qd, bodies) - u).amax());
+                let normal =
+                    if w[(0, 0)] > 0.0 { (old.x + (self.target[c] - start.x) / w[(0, 0)]).max(0.0) } else { 0.0 };
+                self.step_impulse(c, contact, &Vector3::new(normal - old.x, 0.0, 0.0), qd, bodies);
+                // Tangents: stop sliding within the friction disk μ λ_n.
+                let mu = if friction { contact.friction } else { 0.0 };
+                let u = self.relative_velocity(c, contact, qd, bodies);
+                // An isotropic step (the block's largest eigenvalue): its fixed point on the
+                // disk's rim has the friction opposite the sliding velocity (maximal
+                // dissipation), which the full 2 × 2 block's metric would tilt.
+                let (a, b, d) = (w[(1, 1)], w[(1, 2)], w[(2, 2)]);
+                let w_t = 0.5 * (a + d) + (0.25 * (a - d).powi(2) + b * b).sqrt();
+                let tangent = nalgebra::Vector2::new(self.lambda[c].y, self.lambda[c].z);
+                let wanted = if w_t > 0.0 { tangent - nalgebra::Vector2::new(u.y, u.z) / w_t } else { tangent };
+                let limit = mu * normal;
+                let norm = wanted.norm();
+                let projected = if norm > limit { wanted * (limit / norm) } else { wanted };
+                let delta = projected - tangent;
+                self.step_impulse(c, contact, &Vector3::new(0.0, delta.x, delta.y), qd, bodies);
+                largest = largest.max((self.relative_velocity(c, contact, qd, bodies) - start).amax());
             }
             if largest < settings.tolerance {
                 return sweep;
             }
         }
         settings.max_iterations
+    }
+
+    /// Adds `delta` (contact frame) to contact `c`'s impulse and applies it.
+    fn step_impulse(
+        &mut self,
+        c: usize,
+        contact: &Contact,
+        delta: &Vector3<f64>,
+        qd: &mut DVector<f64>,
+        bodies: &mut [ExternalBody],
+    ) {
+        self.lambda[c] += delta;
+        self.apply(c, contact, delta, qd, bodies);
     }
 
     /// The accumulated impulse of contact `c` in world axes [N s].
@@ -254,15 +282,4 @@ fn contact_frame(n: &Vector3<f64>) -> Matrix3<f64> {
     let t1 = n.cross(&helper).normalize();
     let t2 = n.cross(&t1);
     Matrix3::from_columns(&[*n, t1, t2])
-}
-
-/// The impulse `lambda` (normal, tangents) projected on the cone of friction `mu`:
-/// normal ≥ 0, |tangential| ≤ μ normal (radially).
-fn project(lambda: &Vector3<f64>, mu: f64) -> Vector3<f64> {
-    let normal = lambda.x.max(0.0);
-    let tangent = nalgebra::Vector2::new(lambda.y, lambda.z);
-    let limit = mu * normal;
-    let norm = tangent.norm();
-    let tangent = if norm > limit { tangent * (limit / norm) } else { tangent };
-    Vector3::new(normal, tangent.x, tangent.y)
 }

@@ -9,6 +9,7 @@ use super::layout::Layout;
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
+use crate::contact::{Contact, ContactDetector, ContactImpulse, ContactSettings, ContactSolver, ExternalBody};
 use crate::model::{BuildError, JointKind, Model, PositionLimits, validate_model};
 use crate::spatial::Force;
 
@@ -82,6 +83,12 @@ pub enum SimError {
         /// The value.
         value: f64,
     },
+    /// Contact with the adaptive integrator: its error control cannot see the impulses
+    /// of contacts, so contact events are not located; a fixed-step integrator is needed.
+    #[error(
+        "contact needs a fixed-step integrator (euler or rk4): Dormand–Prince's step-size control does not locate contact events"
+    )]
+    ContactNeedsFixedStep,
     /// The state became NaN or infinite.
     #[error("robot `{robot}`: {what} of joint `{joint}` is {value} at t = {time} s")]
     NotFinite {
@@ -116,6 +123,19 @@ struct Modes {
     direction: Vec<f64>,
 }
 
+/// The contacts' buffers and settings.
+struct ContactWork {
+    settings: ContactSettings,
+    contacts: Vec<Contact>,
+    solver: ContactSolver,
+    /// The free bodies with zero velocity, for the position correction.
+    still_bodies: Vec<ExternalBody>,
+    /// \[m/s\] the velocities before the contact solve.
+    qd_before: DVector<f64>,
+    /// The state after the trial move of positions.
+    moved: SimState,
+}
+
 /// Buffers.
 struct Work {
     scratch: Scratch,
@@ -147,6 +167,7 @@ pub struct Simulator {
     config: Config,
     modes: Modes,
     work: Work,
+    contact: ContactWork,
     integrator: Integrator,
     dt: f64,
 }
@@ -227,6 +248,14 @@ impl Simulator {
                 qd_start: DVector::zeros(n),
             },
             modes: Modes { locked: vec![false; n], direction: vec![0.0; n] },
+            contact: ContactWork {
+                settings: ContactSettings::default(),
+                contacts: Vec::new(),
+                solver: ContactSolver::new(&model),
+                still_bodies: Vec::new(),
+                qd_before: DVector::zeros(n),
+                moved: SimState::new(DVector::zeros(model.nq()), DVector::zeros(n)),
+            },
             config: Config {
                 external: vec![Force::zero(); model.n_bodies()],
                 has_external: false,
@@ -396,8 +425,65 @@ impl Simulator {
             .sum()
     }
 
-    /// Advances `state` by one output step `dt`.
+    /// Advances `state` by one output step `dt`, touching nothing.
     pub fn step(&mut self, state: &mut SimState) -> Result<(), SimError> {
+        self.check_state(state)?;
+        match self.integrator {
+            Integrator::SemiImplicitEuler => self.fixed_step(state, self.dt, false),
+            Integrator::Rk4 => self.fixed_step(state, self.dt, true),
+            Integrator::DormandPrince { rtol, atol } => self.adaptive_step(state, rtol, atol),
+        }
+        self.check_finite(state)
+    }
+
+    /// Advances `state` by one step `dt` with contact: the smooth step, then the
+    /// contacts `detector` finds at the new poses solved as one velocity-level problem
+    /// (see [`crate::contact`]), with the free `bodies` the robot may touch (their
+    /// velocities, predicted to the step's end, change by the contacts' impulses), then
+    /// joint stops and sticking. The contact impulses act as constant forces over the
+    /// step: positions move by the share of the velocity change the integrator gives a
+    /// constant acceleration (dt for semi-implicit Euler, dt/2 for RK4). Penetration
+    /// beyond [`ContactSettings::slop`] is corrected by moving positions only. The
+    /// contacts never leave the robot and the bodies it touches with more energy than
+    /// they had at the step's start or after its smooth part, whichever is more: the
+    /// move of positions is scaled down until they do not.
+    /// Refused for Dormand–Prince ([`SimError::ContactNeedsFixedStep`]).
+    pub fn step_with_contacts(
+        &mut self,
+        state: &mut SimState,
+        detector: &mut dyn ContactDetector,
+        bodies: &mut [ExternalBody],
+    ) -> Result<(), SimError> {
+        let rk4 = match self.integrator {
+            Integrator::SemiImplicitEuler => false,
+            Integrator::Rk4 => true,
+            Integrator::DormandPrince { .. } => return Err(SimError::ContactNeedsFixedStep),
+        };
+        self.check_state(state)?;
+        let start = self.mechanical_energy(state);
+        self.smooth_fixed_step(state, self.dt, rk4);
+        self.solve_contacts(state, detector, bodies, if rk4 { 0.5 * self.dt } else { self.dt }, start);
+        self.stops_and_sticking(state);
+        self.check_finite(state)
+    }
+
+    /// The contacts of the last [`Self::step_with_contacts`], with their impulses and
+    /// mean forces on the robot.
+    pub fn contacts(&self) -> &[ContactImpulse] {
+        self.contact.solver.results()
+    }
+
+    /// The contact solver's settings.
+    pub fn contact_settings(&self) -> &ContactSettings {
+        &self.contact.settings
+    }
+
+    /// Changes the contact solver's settings.
+    pub fn set_contact_settings(&mut self, settings: ContactSettings) {
+        self.contact.settings = settings;
+    }
+
+    fn check_state(&self, state: &SimState) -> Result<(), SimError> {
         let (nq, nv) = (self.config.model.nq(), self.config.model.nv());
         for (what, v, n) in [("q", &state.q, nq), ("qd", &state.qd, nv), ("current", &state.current, nv)] {
             if v.len() != n {
@@ -410,12 +496,7 @@ impl Simulator {
         if !(state.step_size.is_finite() && state.step_size >= 0.0) {
             return Err(SimError::BadState { what: "step size", value: state.step_size });
         }
-        match self.integrator {
-            Integrator::SemiImplicitEuler => self.fixed_step(state, self.dt, false),
-            Integrator::Rk4 => self.fixed_step(state, self.dt, true),
-            Integrator::DormandPrince { rtol, atol } => self.adaptive_step(state, rtol, atol),
-        }
-        self.check_finite(state)
+        Ok(())
     }
 
     fn load(&mut self, state: &SimState) {
@@ -428,8 +509,8 @@ impl Simulator {
         x.rows_mut(layout.ledger(0), LEDGER).fill(0.0);
     }
 
-    /// Copies `work.x_new` into `state` (ledger increments added) and handles stops,
-    /// sticking and the exact current update.
+    /// Copies `work.x_new` into `state` (ledger increments added) with the exact
+    /// current update; stops and sticking are the caller's.
     fn store(&mut self, state: &mut SimState, h: f64) {
         let layout = Layout::new(&self.config.model);
         let n = layout.nv;
@@ -451,7 +532,6 @@ impl Simulator {
         e.actuator_work += x[layout.ledger(3)];
         e.external_work += x[layout.ledger(4)];
         state.time += h;
-        self.stops_and_sticking(state);
     }
 
     /// The motor current at the end of a step: commanded (current drive), algebraic
@@ -475,6 +555,12 @@ impl Simulator {
     }
 
     fn fixed_step(&mut self, state: &mut SimState, h: f64, rk4: bool) {
+        self.smooth_fixed_step(state, h, rk4);
+        self.stops_and_sticking(state);
+    }
+
+    /// One fixed step of the smooth dynamics, stops and sticking left to the caller.
+    fn smooth_fixed_step(&mut self, state: &mut SimState, h: f64, rk4: bool) {
         self.select_modes(state);
         self.load(state);
         let inputs = inputs(&self.config, &self.modes);
@@ -484,10 +570,10 @@ impl Simulator {
         if rk4 {
             let weights = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
             let offsets = [0.0, 0.5, 0.5, 1.0];
-            for s in 0..4 {
+            for (s, offset) in offsets.iter().enumerate() {
                 w.displacement.fill(0.0);
                 if s > 0 {
-                    w.displacement.axpy(offsets[s] * h, &w.stages[s - 1], 1.0);
+                    w.displacement.axpy(offset * h, &w.stages[s - 1], 1.0);
                 }
                 stage(&inputs, w, &layout, s);
             }
@@ -560,6 +646,7 @@ impl Simulator {
             if norm <= 1.0 || rejections > 50 || h < 1e-14 * self.dt.max(1.0) {
                 rejections = 0;
                 self.store(state, h);
+                self.stops_and_sticking(state);
                 if !clipped {
                     state.step_size = h * factor.min(5.0);
                 }
@@ -572,6 +659,96 @@ impl Simulator {
                 state.step_size = h * factor.min(1.0);
             }
         }
+    }
+
+    /// Finds the contacts at `state`'s poses and solves them (see
+    /// [`Self::step_with_contacts`]); `k` [s] is how far positions move per unit of
+    /// velocity change, `start` \[J\] the robot's energy at the step's start.
+    fn solve_contacts(
+        &mut self,
+        state: &mut SimState,
+        detector: &mut dyn ContactDetector,
+        bodies: &mut [ExternalBody],
+        k: f64,
+        start: f64,
+    ) {
+        let model = &self.config.model;
+        let c = &mut self.contact;
+        let data = &mut self.work.scratch.data;
+        crate::crba(model, data, &state.q);
+        c.contacts.clear();
+        detector.detect(model, data, c.settings.margin, &mut c.contacts);
+        c.solver.results.clear();
+        if c.contacts.is_empty() {
+            return;
+        }
+        let energy = |data: &mut crate::Data, state: &SimState| {
+            crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q)
+        };
+        let before = energy(data, state);
+        let bodies_before: f64 = bodies.iter().map(kinetic_energy_of).sum();
+        crate::crba(model, data, &state.q);
+        c.solver.prepare(model, data, &c.contacts, bodies);
+        // Velocity targets: an open contact may close to touching by the step's end; a
+        // touching one stops (or bounces back, for an impact faster than the threshold).
+        for (i, contact) in c.contacts.iter().enumerate() {
+            let u = c.solver.relative_velocity(i, contact, &state.qd, bodies).x;
+            let target = if contact.distance > 0.0 {
+                u - contact.distance / k
+            } else if u < -c.settings.restitution_threshold {
+                -contact.restitution * u
+            } else {
+                0.0
+            };
+            c.solver.set_target(i, target);
+        }
+        c.qd_before.copy_from(&state.qd);
+        c.solver.solve_velocities(&c.contacts, &mut state.qd, bodies, &c.settings, true);
+        for (i, contact) in c.contacts.iter().enumerate() {
+            let impulse = c.solver.world_impulse(i);
+            c.solver.results.push(ContactImpulse { contact: *contact, impulse, force: impulse / self.dt });
+        }
+        // The positions' move: the velocity change as under a constant force over the
+        // step (k Δq̇), plus the penetration beyond the slop, corrected by positions only
+        // (the free bodies held still).
+        let mut shift_by = std::mem::take(&mut c.solver.pseudo_velocity);
+        shift_by.fill(0.0);
+        let (slop, correction) = (c.settings.slop, c.settings.correction);
+        if c.contacts.iter().any(|contact| contact.distance < -slop) {
+            c.still_bodies.clear();
+            c.still_bodies.extend(bodies.iter().map(|b| ExternalBody {
+                linear_velocity: nalgebra::Vector3::zeros(),
+                angular_velocity: nalgebra::Vector3::zeros(),
+                ..*b
+            }));
+            for (i, contact) in c.contacts.iter().enumerate() {
+                c.solver.set_target(i, correction * (-contact.distance - slop).max(0.0) / self.dt);
+            }
+            c.solver.reset_impulses();
+            c.solver.solve_velocities(&c.contacts, &mut shift_by, &mut c.still_bodies, &c.settings, false);
+            shift_by.scale_mut(self.dt);
+        }
+        shift_by.zip_zip_apply(&c.qd_before, &state.qd, |s, before, after| *s += k * (after - before));
+        // Contact must not add energy: the move is scaled down until the robot and the
+        // bodies it touches have no more than at the step's start or before the solve.
+        let bodies_after: f64 = bodies.iter().map(kinetic_energy_of).sum();
+        let available = before.max(start) + bodies_before - bodies_after;
+        let unmoved = energy(data, state);
+        let moved = &mut c.moved;
+        moved.q.copy_from(&state.q);
+        moved.qd.copy_from(&state.qd);
+        shift(model, &mut self.work.scratch.q, moved, &shift_by);
+        let moved_energy = energy(data, moved);
+        if moved_energy <= available {
+            state.q.copy_from(&moved.q);
+            state.qd.copy_from(&moved.qd);
+        } else if unmoved < available {
+            shift_by.scale_mut((available - unmoved) / (moved_energy - unmoved));
+            shift(model, &mut self.work.scratch.q, state, &shift_by);
+        }
+        c.solver.pseudo_velocity = shift_by;
+        crate::configuration::normalize(model, state.q.as_mut_slice());
+        state.energy.contact += energy(data, state) - before;
     }
 
     /// Decides which joints are held for the coming step: those at rest with Coulomb
@@ -758,6 +935,23 @@ fn past_stop(model: &Model, k: usize, q: &DVector<f64>) -> Option<(PositionLimit
     let (limits, position) = enforced_limits(model, k, q)?;
     let index = model.scalar_q_index(k)?;
     (!(limits.lower..=limits.upper).contains(&position)).then_some((limits, index))
+}
+
+/// \[J\] kinetic energy of a free body.
+fn kinetic_energy_of(body: &ExternalBody) -> f64 {
+    if !body.mass.is_finite() {
+        return 0.0;
+    }
+    0.5 * body.mass * body.linear_velocity.norm_squared()
+        + 0.5 * body.angular_velocity.dot(&(body.inertia * body.angular_velocity))
+}
+
+/// Moves `state.q` by `displacement` (`q ⊕ displacement`, `scratch` a copy buffer) and
+/// carries the velocities along ([`crate::configuration::transport_velocity`]).
+fn shift(model: &Model, scratch: &mut DVector<f64>, state: &mut SimState, displacement: &DVector<f64>) {
+    scratch.copy_from(&state.q);
+    crate::configuration::integrate(model, scratch.as_slice(), displacement.as_slice(), state.q.as_mut_slice());
+    crate::configuration::transport_velocity(model, displacement.as_slice(), state.qd.as_mut_slice());
 }
 
 /// Evaluates stage `s` at `x ⊕ displacement` into `stages[s]`, whose velocity block

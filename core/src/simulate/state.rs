@@ -20,6 +20,12 @@ pub struct EnergyLedger {
     /// stop during a step back on it, and the impulse that stops it) and by stopping
     /// joints that stick.
     pub impacts: f64,
+    /// \[J\] mechanical energy the contacts changed: their impulses and the position
+    /// correction of penetrations ([`crate::simulate::Simulator::step_with_contacts`]).
+    /// Against static shapes it is ≤ 0 up to the correction's potential energy;
+    /// against free bodies it includes the energy handed to them.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub contact: f64,
 }
 
 /// Time, joint state, motor currents, energy ledger and the adaptive step size.
