@@ -73,7 +73,7 @@ impl RobotDetector {
             }
         }
         let n = shapes.len();
-        let mut detector = Self {
+        let detector = Self {
             n_bodies,
             self_caches: (0..self_pairs.len()).map(|_| PairCache::default()).collect(),
             self_pairs,

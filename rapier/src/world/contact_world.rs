@@ -3,7 +3,7 @@
 use lagrange::Transform;
 use lagrange::contact::ExternalBody;
 use lagrange::simulate::{SimState, Simulator};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Rotation3, Vector3};
 use rapier3d::dynamics::{RigidBodyBuilder, RigidBodyHandle};
 use rapier3d::geometry::ColliderBuilder;
 use rapier3d::pipeline::PhysicsWorld;
@@ -183,19 +183,24 @@ impl World {
         for (k, body) in self.bodies.iter_mut().enumerate() {
             let rigid = &self.physics.bodies[body.handle];
             let x_world_body = from_pose(rigid.position());
-            let rotation = x_world_body.rotation;
-            let predicted = (from_vector(rigid.linvel()) + self.gravity * dt, from_vector(rigid.angvel()));
-            body.predicted = predicted;
+            let (v, w) = (from_vector(rigid.linvel()) + self.gravity * dt, from_vector(rigid.angvel()));
+            body.predicted = (v, w);
+            // The core detects at the robot's poses after its smooth step: the body is
+            // placed where it would be then without contact (its centre of mass moved
+            // by v dt, turned by ω dt about it).
+            let rotation = Rotation3::new(w * dt).into_inner() * x_world_body.rotation;
+            let com = x_world_body.transform_point(&body.com) + v * dt;
+            let x_world_end = Transform::new(rotation, com - rotation * body.com);
             self.external[k] = ExternalBody {
                 mass: body.mass,
                 inertia: rotation * body.inertia * rotation.transpose(),
-                center_of_mass: x_world_body.transform_point(&body.com),
-                linear_velocity: predicted.0,
-                angular_velocity: predicted.1,
+                center_of_mass: com,
+                linear_velocity: v,
+                angular_velocity: w,
             };
             for robot in &mut self.robots {
                 if let Some(shape) = robot.detector.free_shape_mut(k) {
-                    shape.x_world_shape = x_world_body;
+                    shape.x_world_shape = x_world_end;
                 }
             }
         }

@@ -6,7 +6,9 @@
 //!
 //! 1. each dynamic body becomes an [`ExternalBody`](lagrange::contact::ExternalBody)
 //!    whose velocity is *predicted* to the end of the step without contacts (v + g dt,
-//!    ω unchanged), and each robot's detector is given the bodies' poses;
+//!    ω unchanged) and whose pose (given to each robot's detector) is the one it would
+//!    reach with it (centre of mass moved by v dt, turned by ω dt), since the core
+//!    detects at the robot's poses after its smooth step;
 //! 2. each robot, in turn, takes its smooth step and its contact solve
 //!    ([`Simulator::step_with_contacts`](lagrange::simulate::Simulator::step_with_contacts)),
 //!    which changes the velocities of the bodies it touches by its contact impulses
