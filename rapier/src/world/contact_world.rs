@@ -4,10 +4,10 @@ use lagrange::Transform;
 use lagrange::contact::ExternalBody;
 use lagrange::simulate::{SimState, Simulator};
 use nalgebra::{Matrix3, Rotation3, Vector3};
+use parry3d::shape::SharedShape;
 use rapier3d::dynamics::{RigidBodyBuilder, RigidBodyHandle};
 use rapier3d::geometry::ColliderBuilder;
 use rapier3d::pipeline::PhysicsWorld;
-use parry3d::shape::SharedShape;
 
 use super::{FreeBody, WorldError, WorldRobot};
 use crate::contact::{FreeShape, Ground, RobotDetector, WorldShape};
@@ -95,9 +95,8 @@ impl World {
 
     fn insert_fixed(&mut self, shape: SharedShape, x_world_shape: &Transform, surface: lagrange_cad::Surface) {
         let body = self.physics.insert_body(RigidBodyBuilder::fixed().pose(to_pose(x_world_shape)));
-        let collider = ColliderBuilder::new(shape)
-            .friction(to_real(surface.friction))
-            .restitution(to_real(surface.restitution));
+        let collider =
+            ColliderBuilder::new(shape).friction(to_real(surface.friction)).restitution(to_real(surface.restitution));
         self.physics.insert_collider(collider, Some(body));
     }
 
@@ -109,7 +108,12 @@ impl World {
             return Err(WorldError::BadDensity { density: body.density });
         }
         let index = self.bodies.len();
-        let free = FreeShape { body: index, shape: body.shape.clone(), x_world_shape: body.x_world_body, surface: body.surface };
+        let free = FreeShape {
+            body: index,
+            shape: body.shape.clone(),
+            x_world_shape: body.x_world_body,
+            surface: body.surface,
+        };
         for robot in &mut self.robots {
             robot.detector.add_free(free.clone())?;
         }
@@ -169,7 +173,12 @@ impl World {
         }
         for (index, body) in self.bodies.iter().enumerate() {
             let x_world_shape = from_pose(self.physics.bodies[body.handle].position());
-            detector.add_free(FreeShape { body: index, shape: body.shape.clone(), x_world_shape, surface: body.surface })?;
+            detector.add_free(FreeShape {
+                body: index,
+                shape: body.shape.clone(),
+                x_world_shape,
+                surface: body.surface,
+            })?;
         }
         self.robots.push(WorldRobot { simulator, state, detector });
         Ok(self.robots.len() - 1)

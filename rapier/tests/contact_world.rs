@@ -1,0 +1,127 @@
+//! The world: a floating box robot dropped on the ground comes to rest at its
+//! half-height; a rapier box dropped on a robot's link stops on it; the robots'
+//! contact impulses reach the rapier bodies; a world refuses a mismatched step.
+//!
+//! Tolerances: the robot's rest height within 0.1 mm of its half-height (the core's
+//! slop; 4e-6 m is seen), its speed below 1e-9 m/s (3e-13 seen) and its contacts
+//! carrying its weight to 1e-6; the rapier box, whose state is `f32`, at rest on the
+//! link within 0.1 mm (1.2e-5 m seen, rapier's own allowed penetration does not apply:
+//! the core solves this contact) and below 1e-6 m/s, the plate carrying its weight to
+//! 1e-6 and turning by less than 1e-10 rad.
+
+use lagrange::Transform;
+use lagrange::simulate::{Integrator, SimState, Simulator};
+use lagrange_cad::{Description, Surface};
+use lagrange_rapier::collision::MeshMode;
+use lagrange_rapier::contact::{Ground, RobotDetector};
+use lagrange_rapier::world::{FreeBody, World, WorldError};
+use nalgebra::{DVector, Vector3};
+use parry3d::shape::SharedShape;
+
+const DT: f64 = 1e-3;
+
+fn load(name: &str, urdf: &str) -> Description {
+    let dir = std::env::temp_dir().join(format!("lagrange_world_{name}_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp folder");
+    let path = dir.join(format!("{name}.urdf"));
+    std::fs::write(&path, urdf).expect("urdf");
+    lagrange_cad::load(&path, &Default::default()).expect("loads")
+}
+
+/// A world with `description` at `q` in it, stepped by semi-implicit Euler.
+fn world_with(description: &Description, q: &[f64]) -> World {
+    let model = description.model().clone();
+    let mut world = World::new(DT, model.gravity()).expect("world");
+    let detector =
+        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
+    let simulator = Simulator::new(model.clone(), Integrator::SemiImplicitEuler, DT).expect("simulator");
+    let state = SimState::new(DVector::from_column_slice(q), DVector::zeros(model.nv()));
+    world.add_robot(simulator, state, detector).expect("robot");
+    world
+}
+
+#[test]
+fn a_floating_box_dropped_on_the_ground_rests_at_its_half_height() {
+    let urdf = r#"<robot name="crate"><link name="body">
+      <inertial><mass value="2"/><inertia ixx="0.0133" ixy="0" ixz="0" iyy="0.0133" iyz="0" izz="0.0133"/></inertial>
+      <collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link></robot>"#;
+    let description = load("crate", urdf).with_floating_base().expect("floats");
+    let mut world = world_with(&description, &[0.0, 0.0, 0.4, 0.0, 0.0, 0.0, 1.0]);
+    world.set_ground(Ground { height: 0.0, surface: Surface::DEFAULT }).expect("ground");
+    let mut touched = false;
+    for _ in 0..2000 {
+        world.step().expect("steps");
+        touched |= !world.robots()[0].contacts().is_empty();
+    }
+    assert!(touched);
+    let robot = &world.robots()[0];
+    let (z, speed) = (robot.state().q[2], robot.state().qd.norm());
+    assert!((z - 0.1).abs() < 1e-4, "rests at z = {z} m");
+    assert!(speed < 1e-9, "still moves at {speed}");
+    assert_eq!(robot.contacts().len(), 4, "on its four corners");
+    // It carries its weight: the mean normal forces sum to m g.
+    let lift: f64 = robot.contacts().iter().map(|c| c.force.z).sum();
+    assert!((lift - 2.0 * 9.81).abs() < 1e-6 * 2.0 * 9.81, "{lift} N");
+}
+
+#[test]
+fn a_rapier_box_dropped_on_a_robot_link_stops_on_it() {
+    // A turntable: a 1 m × 1 m plate, its top at z = 0.55, on a hinge about z that the
+    // box's weight cannot turn.
+    let urdf = r#"<robot name="turntable">
+      <link name="base"/>
+      <link name="plate">
+        <inertial><mass value="5"/><inertia ixx="0.42" ixy="0" ixz="0" iyy="0.42" iyz="0" izz="0.83"/></inertial>
+        <collision><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
+      <joint name="spin" type="continuous"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
+    </robot>"#;
+    let description = load("turntable", urdf);
+    let mut world = world_with(&description, &[0.0]);
+    let drop = Transform::from_translation(Vector3::new(0.1, -0.05, 1.0));
+    let index = world.add_body(FreeBody::at_rest(SharedShape::cuboid(0.1, 0.1, 0.1), 500.0, drop)).expect("box");
+    assert_eq!(index, 0);
+    assert!((world.body_mass(0).expect("body") - 4.0).abs() < 1e-5, "0.2 m cube at 500 kg/m³ weighs 4 kg");
+    let mut touched = false;
+    for _ in 0..2000 {
+        world.step().expect("steps");
+        touched |=
+            world.robots()[0].contacts().iter().any(|c| c.contact.touches == lagrange::contact::Touches::External(0));
+    }
+    assert!(touched);
+    let pose = world.body_pose(0).expect("body");
+    let (v, w) = world.body_velocity(0).expect("body");
+    assert!((pose.translation.z - 0.65).abs() < 1e-4, "box at z = {}", pose.translation.z);
+    assert!(v.norm() < 1e-6 && w.norm() < 1e-6, "box still moves: {v}, {w}");
+    // The plate felt the box and did not turn.
+    let robot = &world.robots()[0];
+    let lift: f64 = robot.contacts().iter().map(|c| -c.force.z).sum();
+    assert!((lift - 4.0 * 9.81).abs() < 1e-6 * 4.0 * 9.81, "the plate carries {lift} N");
+    assert!(robot.state().q[0].abs() < 1e-10, "the plate turned by {}", robot.state().q[0]);
+}
+
+#[test]
+fn a_world_refuses_a_robot_with_another_step() {
+    let description = Description::builtin("rp_arm").expect("builtin");
+    let mut world = World::new(DT, description.model().gravity()).expect("world");
+    let detector =
+        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
+    let simulator = Simulator::new(description.model().clone(), Integrator::Rk4, 2e-3).expect("simulator");
+    let state = SimState::new(description.initial_q.clone(), description.initial_qd.clone());
+    let error = world.add_robot(simulator, state, detector).err().expect("refused");
+    assert!(matches!(error, WorldError::StepMismatch { robot_dt: 2e-3, world_dt: DT, .. }), "{error}");
+    assert!(matches!(World::new(0.0, Vector3::zeros()), Err(WorldError::BadStep { dt: 0.0 })));
+}
+
+#[test]
+fn dormand_prince_is_refused_with_the_simulator_s_error() {
+    let description = Description::builtin("rp_arm").expect("builtin");
+    let mut world = World::new(DT, description.model().gravity()).expect("world");
+    let detector =
+        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
+    let dopri = Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 };
+    let simulator = Simulator::new(description.model().clone(), dopri, DT).expect("simulator");
+    let state = SimState::new(description.initial_q.clone(), description.initial_qd.clone());
+    world.add_robot(simulator, state, detector).expect("robot");
+    let error = world.step().err().expect("refused");
+    assert_eq!(error, WorldError::Sim(lagrange::simulate::SimError::ContactNeedsFixedStep), "{error}");
+}
