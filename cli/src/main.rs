@@ -10,6 +10,7 @@ mod font;
 mod friction_args;
 mod inspect;
 mod plot;
+mod scene;
 mod simulate;
 mod source;
 mod trajectory;

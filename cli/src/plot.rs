@@ -1,5 +1,5 @@
 //! PNG plots of a run, like the chapter's figure 5.12: joint angles and velocities
-//! against time, then motor currents and energy. Drawn with plotters and an embedded
+//! against time, then motor currents and energy (and, in a world, the contacts). Drawn with plotters and an embedded
 //! font (DejaVu Sans, `cli/assets/fonts/`), so no system font is needed.
 
 use std::path::Path;
@@ -34,6 +34,12 @@ pub fn draw(trajectory: &Trajectory, name: &str, path: &Path) -> Result<(), Plot
     }
     let energy = ["K + P".to_string()];
     panels.push(("mechanical energy K + P [J]", vec![trajectory.mechanical_energy.clone()], &energy));
+    let contact_names = ["contact points".to_string(), "largest penetration [mm]".to_string()];
+    if let Some(contacts) = &trajectory.contacts {
+        let count = contacts.iter().map(|c| c.count as f64).collect();
+        let depth = contacts.iter().map(|c| c.penetration * 1e3).collect();
+        panels.push(("contacts: points, largest penetration [mm]", vec![count, depth], &contact_names));
+    }
     let height = 300 * panels.len() as u32 + 40;
     let root = BitMapBackend::new(path, (1000, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;

@@ -11,8 +11,9 @@ use nalgebra::DVector;
 use crate::command_spec::CommandSchedule;
 use crate::friction_args::FrictionArgs;
 use crate::plot;
+use crate::scene::{Scene, SceneArgs, SceneError};
 use crate::source::{self, LoadArgs};
-use crate::trajectory::Trajectory;
+use crate::trajectory::{ContactSample, Trajectory};
 
 /// The integrators on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -55,6 +56,8 @@ pub struct SimulateArgs {
     pub initial: Vec<String>,
     #[command(flatten)]
     pub friction: FrictionArgs,
+    #[command(flatten)]
+    pub scene: SceneArgs,
     /// Keep joint limits for reference but do not enforce them as stops.
     #[arg(long)]
     pub no_limits: bool,
@@ -95,6 +98,9 @@ pub enum SimulateError {
     /// The simulator refused a setting or the state became NaN.
     #[error(transparent)]
     Sim(#[from] lagrange::simulate::SimError),
+    /// The world of `--ground` and `--drop` could not be built or stepped.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
     /// Writing an output failed.
     #[error("cannot write {path}: {source}")]
     Write {
@@ -131,32 +137,38 @@ pub fn run(model_path: &Path, args: &SimulateArgs, load: &LoadArgs) -> Result<()
     if args.friction.no_friction {
         sim = sim.without_source_friction();
     }
-    let mut state = initial_state(&loaded, &args.initial)?;
+    let state = initial_state(&loaded, &args.initial)?;
+    let mut scene = Scene::new(&args.scene, &loaded, sim, state)?;
     let steps = (args.duration / args.dt).round() as u64;
+    let (sim, state) = scene.robot();
     let mut commands = vec![Command::default(); sim.model().nv()];
-    let mut trajectory = Trajectory::new(&sim);
+    let mut trajectory = Trajectory::new(sim, args.scene.wants_world());
     schedule.at(0.0, &mut commands);
     sim.set_commands(&commands)?;
-    trajectory.record(&mut sim, &state);
+    trajectory.record(sim, state, ContactSample::default());
     let progress = progress_bar(steps);
     for step in 0..steps {
+        let (sim, state) = scene.robot();
         schedule.at(state.time, &mut commands);
         sim.set_commands(&commands)?;
-        sim.step(&mut state)?;
-        trajectory.record(&mut sim, &state);
+        scene.step()?;
+        let contact = scene.contacts().map_or_else(ContactSample::default, ContactSample::of);
+        let (sim, state) = scene.robot();
+        trajectory.record(sim, state, contact);
         if step % 256 == 0 {
             progress.set_position(step);
         }
     }
     progress.finish_and_clear();
-    summarize(&sim, &state, &trajectory);
+    let (sim, state) = scene.robot();
+    summarize(sim, state, &trajectory);
     if let Some(path) = &args.csv {
         std::fs::write(path, trajectory.to_csv())
             .map_err(|source| SimulateError::Write { path: path.display().to_string(), source })?;
         eprintln!("wrote {}", path.display());
     }
     if let Some(path) = &args.plot {
-        plot::draw(&trajectory, sim.model().name(), path)?;
+        plot::draw(&trajectory, loaded.model().name(), path)?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())
@@ -235,4 +247,13 @@ fn summarize(sim: &Simulator, state: &SimState, trajectory: &Trajectory) {
         "energy: mechanical {:.6} → {:.6} J; electrical in {:.6} J, resistive {:.6} J, friction {:.6} J, actuator work {:.6} J, impacts {:.6} J",
         first, last, e.electrical, e.resistive, e.friction, e.actuator_work, e.impacts
     );
+    if let Some(contacts) = &trajectory.contacts {
+        let last = contacts.last().map_or(0, |c| c.count);
+        let most = contacts.iter().map(|c| c.count).max().unwrap_or(0);
+        let deepest = contacts.iter().map(|c| c.penetration).fold(0.0, f64::max);
+        eprintln!(
+            "contacts: {last} at the end, at most {most} at once; largest penetration {deepest:.3e} m; contact energy {:.6} J",
+            e.contact
+        );
+    }
 }

@@ -1,6 +1,24 @@
 //! A recorded simulation: what `simulate` writes to CSV and plots.
 
+use lagrange::contact::ContactImpulse;
 use lagrange::simulate::{SimState, Simulator};
+
+/// The robot's contacts at one sample: how many, and how deep the deepest.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactSample {
+    /// The number of contact points.
+    pub count: usize,
+    /// \[m\] the largest penetration (0 when none interpenetrates).
+    pub penetration: f64,
+}
+
+impl ContactSample {
+    /// The sample of `contacts` (a step's).
+    pub fn of(contacts: &[ContactImpulse]) -> Self {
+        let deepest = contacts.iter().map(|c| -c.contact.distance).fold(0.0, f64::max);
+        Self { count: contacts.len(), penetration: deepest }
+    }
+}
 
 /// Samples of a run, one row per output step (and the initial state).
 #[derive(Clone, Debug, Default)]
@@ -24,12 +42,16 @@ pub struct Trajectory {
     pub mechanical_energy: Vec<f64>,
     /// Whether any joint has a DC motor (currents are worth showing).
     pub has_motors: bool,
+    /// Per sample, the robot's contacts, when it is in a world (`None` alone).
+    pub contacts: Option<Vec<ContactSample>>,
 }
 
 impl Trajectory {
-    /// An empty trajectory for the simulator's robot.
-    pub fn new(sim: &Simulator) -> Self {
+    /// An empty trajectory for the simulator's robot, with contact columns when it is
+    /// `in_world`.
+    pub fn new(sim: &Simulator, in_world: bool) -> Self {
         Self {
+            contacts: in_world.then(Vec::new),
             q_names: sim.model().configuration_names(),
             v_names: sim.model().velocity_names(),
             has_motors: sim.actuators().iter().any(|a| a.motor.is_some()),
@@ -37,8 +59,12 @@ impl Trajectory {
         }
     }
 
-    /// Records `state` with the torques and currents the simulator computes there.
-    pub fn record(&mut self, sim: &mut Simulator, state: &SimState) {
+    /// Records `state` with the torques and currents the simulator computes there, and
+    /// the step's `contact` sample (kept when the trajectory has contact columns).
+    pub fn record(&mut self, sim: &mut Simulator, state: &SimState, contact: ContactSample) {
+        if let Some(contacts) = &mut self.contacts {
+            contacts.push(contact);
+        }
         sim.evaluate(state);
         self.time.push(state.time);
         self.q.push(state.q.iter().copied().collect());
@@ -49,7 +75,8 @@ impl Trajectory {
     }
 
     /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:` (and
-    /// `current:`) per velocity coordinate, then `energy`.
+    /// `current:`) per velocity coordinate, then `energy` (and `contacts`, the number
+    /// of contact points, and `penetration` \[m\], the deepest, in a world).
     pub fn to_csv(&self) -> String {
         let mut out = String::from("time");
         for j in &self.q_names {
@@ -60,7 +87,7 @@ impl Trajectory {
                 out.push_str(&format!(",{prefix}:{j}"));
             }
         }
-        out.push_str(",energy\n");
+        out.push_str(if self.contacts.is_some() { ",energy,contacts,penetration\n" } else { ",energy\n" });
         for s in 0..self.time.len() {
             out.push_str(&format!("{}", self.time[s]));
             let mut groups = vec![&self.q[s], &self.qd[s], &self.tau[s]];
@@ -72,7 +99,11 @@ impl Trajectory {
                     out.push_str(&format!(",{v}"));
                 }
             }
-            out.push_str(&format!(",{}\n", self.mechanical_energy[s]));
+            out.push_str(&format!(",{}", self.mechanical_energy[s]));
+            if let Some(contacts) = &self.contacts {
+                out.push_str(&format!(",{},{}", contacts[s].count, contacts[s].penetration));
+            }
+            out.push('\n');
         }
         out
     }

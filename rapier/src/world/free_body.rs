@@ -5,6 +5,8 @@ use lagrange_cad::Surface;
 use nalgebra::Vector3;
 use parry3d::shape::SharedShape;
 
+use crate::convert::to_real;
+
 /// A dynamic rapier body made of one shape of uniform density.
 ///
 /// Its frame is the shape's frame (a box's centre and axes; parry's cylinder is along
@@ -27,6 +29,13 @@ pub struct FreeBody {
 }
 
 impl FreeBody {
+    /// A box of sides `sides` \[m\] and `density` \[kg/m³\], its centre and axes at
+    /// `x_world_body`, at rest, with the default surface.
+    pub fn cuboid(sides: Vector3<f64>, density: f64, x_world_body: Transform) -> Self {
+        let half = sides * 0.5;
+        Self::at_rest(SharedShape::cuboid(to_real(half.x), to_real(half.y), to_real(half.z)), density, x_world_body)
+    }
+
     /// A body of `shape` and `density` \[kg/m³\] at rest at `x_world_body`, with the
     /// default surface ([`Surface::DEFAULT`]).
     pub fn at_rest(shape: SharedShape, density: f64, x_world_body: Transform) -> Self {

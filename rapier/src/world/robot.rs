@@ -33,6 +33,11 @@ impl WorldRobot {
         &mut self.state
     }
 
+    /// The simulator and the state together, to evaluate the robot at its state.
+    pub fn parts_mut(&mut self) -> (&mut Simulator, &mut SimState) {
+        (&mut self.simulator, &mut self.state)
+    }
+
     /// The robot's contact detector (its shapes, ground, world and free shapes).
     pub fn detector(&self) -> &RobotDetector {
         &self.detector
