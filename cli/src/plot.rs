@@ -18,12 +18,15 @@ pub struct PlotError {
     pub message: String,
 }
 
+/// One panel: its label, its series (one per name) and their names.
+type Panel<'a> = (&'a str, Vec<Vec<f64>>, &'a [String]);
+
 /// Draws `trajectory` of robot `name` into the PNG `path`.
 pub fn draw(trajectory: &Trajectory, name: &str, path: &Path) -> Result<(), PlotError> {
     let fail = |e: &dyn std::fmt::Display| PlotError { path: path.display().to_string(), message: e.to_string() };
     crate::font::register();
     let (q, v) = (&trajectory.q_names, &trajectory.v_names);
-    let mut panels: Vec<(&str, Vec<Vec<f64>>, &[String])> = vec![
+    let mut panels: Vec<Panel<'_>> = vec![
         ("joint position [rad or m]", columns(&trajectory.q), q),
         ("joint velocity [rad/s or m/s]", columns(&trajectory.qd), v),
     ];

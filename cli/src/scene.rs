@@ -63,14 +63,10 @@ impl SceneArgs {
 
 /// What the robot is simulated in: alone, or in a world.
 pub enum Scene {
-    /// The robot alone, touching nothing.
-    Alone {
-        /// Its simulator.
-        simulator: Simulator,
-        /// Its state.
-        state: SimState,
-    },
-    /// The robot in a world (boxed: a world is large).
+    /// The robot alone, touching nothing: its simulator and its state (boxed, as the
+    /// world, to keep the scene small).
+    Alone(Box<(Simulator, SimState)>),
+    /// The robot in a world.
     World(Box<World>),
 }
 
@@ -86,7 +82,7 @@ impl Scene {
         state: SimState,
     ) -> Result<Scene, SceneError> {
         if !args.wants_world() {
-            return Ok(Scene::Alone { simulator, state });
+            return Ok(Scene::Alone(Box::new((simulator, state))));
         }
         let detector = RobotDetector::from_robot(&loaded.robot, &loaded.collision, MeshMode::ConvexHull)?;
         let mut world = World::new(simulator.dt(), simulator.model().gravity())?;
@@ -106,7 +102,7 @@ impl Scene {
     /// The robot's simulator and state.
     pub fn robot(&mut self) -> (&mut Simulator, &mut SimState) {
         match self {
-            Scene::Alone { simulator, state } => (simulator, state),
+            Scene::Alone(robot) => (&mut robot.0, &mut robot.1),
             Scene::World(world) => world.robot_mut(0).expect("the world holds the robot").parts_mut(),
         }
     }
@@ -114,7 +110,7 @@ impl Scene {
     /// Steps the robot (and the world).
     pub fn step(&mut self) -> Result<(), SceneError> {
         match self {
-            Scene::Alone { simulator, state } => Ok(simulator.step(state)?),
+            Scene::Alone(robot) => Ok(robot.0.step(&mut robot.1)?),
             Scene::World(world) => Ok(world.step()?),
         }
     }
@@ -122,7 +118,7 @@ impl Scene {
     /// The robot's contacts of the last step, or `None` alone.
     pub fn contacts(&self) -> Option<&[ContactImpulse]> {
         match self {
-            Scene::Alone { .. } => None,
+            Scene::Alone(_) => None,
             Scene::World(world) => Some(world.robots()[0].contacts()),
         }
     }

@@ -184,7 +184,7 @@ fn a_floating_quadruped_falls_freely_with_its_base_in_the_csv() {
     // No ground yet: the base falls ½ g t² and turns at 1 rad/s about its z axis.
     assert!((last["q:root_joint.z"] + 0.5 * 9.81 * 0.25).abs() < 0.05, "{last:?}");
     assert!((last["qd:root_joint.wz"] - 1.0).abs() < 0.2, "{last:?}");
-    let first_energy: f64 = text_csv.lines().nth(1).unwrap().split(',').last().unwrap().parse().unwrap();
+    let first_energy: f64 = text_csv.lines().nth(1).unwrap().split(',').next_back().unwrap().parse().unwrap();
     assert!((last["energy"] - first_energy).abs() < 1e-6 * first_energy.abs().max(1.0), "passive: energy kept");
     assert_eq!(&std::fs::read(&png).unwrap()[1..4], b"PNG");
     // A target on the floating base is refused with the joint's name.

@@ -61,7 +61,8 @@ fn a_crate_dropped_on_the_ground_rests_on_its_four_corners() {
     assert!((last["q:root_joint.z"] - 0.1).abs() < 1e-4, "{last:?}");
     assert_eq!(last["contacts"], 4.0);
     assert!(last["penetration"] < 1e-4, "{last:?}");
-    let speed: f64 = ["vx", "vy", "vz", "wx", "wy", "wz"].iter().map(|c| last[&format!("qd:root_joint.{c}")].powi(2)).sum();
+    let speed: f64 =
+        ["vx", "vy", "vz", "wx", "wy", "wz"].iter().map(|c| last[&format!("qd:root_joint.{c}")].powi(2)).sum();
     assert!(speed.sqrt() < 1e-9, "{last:?}");
     assert!(stderr.contains("contacts: 4 at the end, at most 4 at once; largest penetration"), "{stderr}");
 }
@@ -92,7 +93,11 @@ fn dopri5_with_contact_gives_the_simulator_s_error() {
     let urdf = crate_urdf(&dir);
     let out = lagrange(&["simulate", &urdf, "--floating-base", "--ground", "--integrator", "dopri5"], None);
     assert!(!out.status.success());
-    assert!(text(&out.stderr).contains("contact needs a fixed-step integrator (euler or rk4)"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("contact needs a fixed-step integrator (euler or rk4)"),
+        "{}",
+        text(&out.stderr)
+    );
 }
 
 #[test]
@@ -135,10 +140,14 @@ fn solo12_primitives(dir: &std::path::Path) -> String {
 fn solo12_falls_onto_the_ground_and_reports_contacts() {
     // The real URDF's collision meshes are not bundled: refused, naming the mesh.
     let real = reference("solo12.urdf");
-    let out = lagrange(&["simulate", real.to_str().unwrap(), "--floating-base", "--ground", "--duration", "0.01"], None);
+    let out =
+        lagrange(&["simulate", real.to_str().unwrap(), "--floating-base", "--ground", "--duration", "0.01"], None);
     assert!(!out.status.success());
     let stderr = text(&out.stderr);
-    assert!(stderr.contains("solo_12_base.stl (link `base_link`)") && stderr.contains("could not be resolved"), "{stderr}");
+    assert!(
+        stderr.contains("solo_12_base.stl (link `base_link`)") && stderr.contains("could not be resolved"),
+        "{stderr}"
+    );
     let dir = scratch("solo12");
     let (urdf, csv) = (solo12_primitives(&dir), dir.join("solo.csv"));
     // Standing on straight legs, feet 12.5 mm above the ground; unpowered, it sinks.
@@ -155,6 +164,7 @@ fn solo12_falls_onto_the_ground_and_reports_contacts() {
     let (_, last) = last_row(&std::fs::read_to_string(&csv).unwrap());
     assert!(last["contacts"] >= 4.0, "{last:?}");
     assert!(last["penetration"] < 1e-3, "{last:?}");
-    assert!(last["q:root_joint.z"] > 0.0, "the base stays above the ground: {last:?}");
+    // The base box (half-height 0.03 m) sinks no deeper than the slop.
+    assert!(last["q:root_joint.z"] > 0.03 - 1e-4, "{last:?}");
     assert!(stderr.contains("contacts: "), "{stderr}");
 }

@@ -107,7 +107,7 @@ fn a_world_refuses_a_robot_with_another_step() {
         RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
     let simulator = Simulator::new(description.model().clone(), Integrator::Rk4, 2e-3).expect("simulator");
     let state = SimState::new(description.initial_q.clone(), description.initial_qd.clone());
-    let error = world.add_robot(simulator, state, detector).err().expect("refused");
+    let error = world.add_robot(simulator, state, detector).expect_err("refused");
     assert!(matches!(error, WorldError::StepMismatch { robot_dt: 2e-3, world_dt: DT, .. }), "{error}");
     assert!(matches!(World::new(0.0, Vector3::zeros()), Err(WorldError::BadStep { dt: 0.0 })));
 }
@@ -122,6 +122,6 @@ fn dormand_prince_is_refused_with_the_simulator_s_error() {
     let simulator = Simulator::new(description.model().clone(), dopri, DT).expect("simulator");
     let state = SimState::new(description.initial_q.clone(), description.initial_qd.clone());
     world.add_robot(simulator, state, detector).expect("robot");
-    let error = world.step().err().expect("refused");
+    let error = world.step().expect_err("refused");
     assert_eq!(error, WorldError::Sim(lagrange::simulate::SimError::ContactNeedsFixedStep), "{error}");
 }
