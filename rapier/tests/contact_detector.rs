@@ -7,6 +7,9 @@
 //! hold to 1e-12 m; contacts between two shapes come from parry3d's `f32` narrow phase
 //! and hold to 1e-6 m.
 
+mod common;
+
+use common::load_urdf;
 use lagrange::contact::{Contact, ContactDetector, Touches};
 use lagrange::{Data, Transform, forward_kinematics};
 use lagrange_cad::{Description, Surface};
@@ -30,15 +33,7 @@ fn floating(name: &str, geometry: &str) -> Description {
     let urdf = format!(
         r#"<robot name="{name}"><link name="body">{INERTIAL}<collision><geometry>{geometry}</geometry></collision></link></robot>"#
     );
-    load(name, &urdf).with_floating_base().expect("floats")
-}
-
-fn load(name: &str, urdf: &str) -> Description {
-    let dir = std::env::temp_dir().join(format!("lagrange_contact_{name}_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp folder");
-    let path = dir.join(format!("{name}.urdf"));
-    std::fs::write(&path, urdf).expect("urdf");
-    lagrange_cad::load(&path, &Default::default()).expect("loads")
+    load_urdf(name, &urdf).with_floating_base().expect("floats")
 }
 
 /// The detector's contacts with the robot at `q`.
@@ -137,7 +132,7 @@ fn arm() -> Description {
   <joint name="elbow" type="continuous"><parent link="upper"/><child link="fore"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/></joint>
 </robot>"#
     );
-    load("folding", &urdf)
+    load_urdf("folding", &urdf)
 }
 
 #[test]

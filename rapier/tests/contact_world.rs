@@ -9,6 +9,9 @@
 //! the core solves this contact) and below 1e-6 m/s, the plate carrying its weight to
 //! 1e-6 and turning by less than 1e-10 rad.
 
+mod common;
+
+use common::load_urdf;
 use lagrange::Transform;
 use lagrange::simulate::{Integrator, SimState, Simulator};
 use lagrange_cad::{Description, Surface};
@@ -19,14 +22,6 @@ use nalgebra::{DVector, Vector3};
 use parry3d::shape::SharedShape;
 
 const DT: f64 = 1e-3;
-
-fn load(name: &str, urdf: &str) -> Description {
-    let dir = std::env::temp_dir().join(format!("lagrange_world_{name}_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp folder");
-    let path = dir.join(format!("{name}.urdf"));
-    std::fs::write(&path, urdf).expect("urdf");
-    lagrange_cad::load(&path, &Default::default()).expect("loads")
-}
 
 /// A world with `description` at `q` in it, stepped by semi-implicit Euler.
 fn world_with(description: &Description, q: &[f64]) -> World {
@@ -45,7 +40,7 @@ fn a_floating_box_dropped_on_the_ground_rests_at_its_half_height() {
     let urdf = r#"<robot name="crate"><link name="body">
       <inertial><mass value="2"/><inertia ixx="0.0133" ixy="0" ixz="0" iyy="0.0133" iyz="0" izz="0.0133"/></inertial>
       <collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link></robot>"#;
-    let description = load("crate", urdf).with_floating_base().expect("floats");
+    let description = load_urdf("crate", urdf).with_floating_base().expect("floats");
     let mut world = world_with(&description, &[0.0, 0.0, 0.4, 0.0, 0.0, 0.0, 1.0]);
     world.set_ground(Ground { height: 0.0, surface: Surface::DEFAULT }).expect("ground");
     let mut touched = false;
@@ -75,7 +70,7 @@ fn a_rapier_box_dropped_on_a_robot_link_stops_on_it() {
         <collision><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
       <joint name="spin" type="continuous"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
     </robot>"#;
-    let description = load("turntable", urdf);
+    let description = load_urdf("turntable", urdf);
     let mut world = world_with(&description, &[0.0]);
     let drop = Transform::from_translation(Vector3::new(0.1, -0.05, 1.0));
     let index = world.add_body(FreeBody::at_rest(SharedShape::cuboid(0.1, 0.1, 0.1), 500.0, drop)).expect("box");
@@ -99,29 +94,31 @@ fn a_rapier_box_dropped_on_a_robot_link_stops_on_it() {
     assert!(robot.state().q[0].abs() < 1e-10, "the plate turned by {}", robot.state().q[0]);
 }
 
-#[test]
-fn a_world_refuses_a_robot_with_another_step() {
+/// A world of step `DT` and the planar arm `rp_arm` (no collision shapes) simulated by
+/// `integrator` with step `dt`, and what adding it gave.
+fn rp_arm_world(integrator: Integrator, dt: f64) -> (World, Result<usize, WorldError>) {
     let description = Description::builtin("rp_arm").expect("builtin");
     let mut world = World::new(DT, description.model().gravity()).expect("world");
     let detector =
         RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
-    let simulator = Simulator::new(description.model().clone(), Integrator::Rk4, 2e-3).expect("simulator");
+    let simulator = Simulator::new(description.model().clone(), integrator, dt).expect("simulator");
     let state = SimState::new(description.initial_q.clone(), description.initial_qd.clone());
-    let error = world.add_robot(simulator, state, detector).expect_err("refused");
+    let added = world.add_robot(simulator, state, detector);
+    (world, added)
+}
+
+#[test]
+fn a_world_refuses_a_robot_with_another_step() {
+    let (_, added) = rp_arm_world(Integrator::Rk4, 2e-3);
+    let error = added.expect_err("refused");
     assert!(matches!(error, WorldError::StepMismatch { robot_dt: 2e-3, world_dt: DT, .. }), "{error}");
     assert!(matches!(World::new(0.0, Vector3::zeros()), Err(WorldError::BadStep { dt: 0.0 })));
 }
 
 #[test]
 fn dormand_prince_is_refused_with_the_simulator_s_error() {
-    let description = Description::builtin("rp_arm").expect("builtin");
-    let mut world = World::new(DT, description.model().gravity()).expect("world");
-    let detector =
-        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
-    let dopri = Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 };
-    let simulator = Simulator::new(description.model().clone(), dopri, DT).expect("simulator");
-    let state = SimState::new(description.initial_q.clone(), description.initial_qd.clone());
-    world.add_robot(simulator, state, detector).expect("robot");
+    let (mut world, added) = rp_arm_world(Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 }, DT);
+    added.expect("robot");
     let error = world.step().expect_err("refused");
     assert_eq!(error, WorldError::Sim(lagrange::simulate::SimError::ContactNeedsFixedStep), "{error}");
 }
