@@ -1,13 +1,15 @@
 //! The world: a floating box robot dropped on the ground comes to rest at its
-//! half-height; a rapier box dropped on a robot's link stops on it; the robots'
-//! contact impulses reach the rapier bodies; a world refuses a mismatched step.
+//! half-height; a rapier box dropped on a robot's link stops on it (the robot's contact
+//! impulses reach the rapier body); a rapier box rests on the world's ground; a world
+//! refuses a mismatched step, and Dormand–Prince with the simulator's error.
 //!
 //! Tolerances: the robot's rest height within 0.1 mm of its half-height (the core's
 //! slop; 4e-6 m is seen), its speed below 1e-9 m/s (3e-13 seen) and its contacts
 //! carrying its weight to 1e-6; the rapier box, whose state is `f32`, at rest on the
 //! link within 0.1 mm (1.2e-5 m seen, rapier's own allowed penetration does not apply:
 //! the core solves this contact) and below 1e-6 m/s, the plate carrying its weight to
-//! 1e-6 and turning by less than 1e-10 rad.
+//! 1e-6 and turning by less than 1e-10 rad; a rapier box on the world's ground (rapier's
+//! own contact) within 0.2 mm of its half-height and below 1e-3 m/s (rapier's jitter).
 
 mod common;
 
@@ -121,4 +123,20 @@ fn dormand_prince_is_refused_with_the_simulator_s_error() {
     added.expect("robot");
     let error = world.step().expect_err("refused");
     assert_eq!(error, WorldError::Sim(lagrange::simulate::SimError::ContactNeedsFixedStep), "{error}");
+}
+
+#[test]
+fn a_rapier_box_rests_on_the_world_s_ground() {
+    let mut world = World::new(DT, Vector3::new(0.0, 0.0, -9.81)).expect("world");
+    world.set_ground(Ground { height: -1.0, surface: Surface::DEFAULT }).expect("ground");
+    let drop = Transform::from_translation(Vector3::new(5.0, 0.0, 0.0));
+    world.add_body(FreeBody::cuboid(Vector3::new(0.2, 0.4, 0.1), 500.0, drop)).expect("box");
+    for _ in 0..2000 {
+        world.step().expect("steps");
+    }
+    let z = world.body_pose(0).expect("body").translation.z;
+    let (v, w) = world.body_velocity(0).expect("body");
+    // Rapier's own contact: it leaves ~0.1 mm of penetration and ~1e-4 of jitter.
+    assert!((z - (-1.0 + 0.05)).abs() < 2e-4, "box at z = {z}");
+    assert!(v.norm() < 1e-3 && w.norm() < 1e-3, "box still moves: {v}, {w}");
 }
