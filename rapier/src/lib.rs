@@ -27,7 +27,9 @@
 //! ```
 //!
 //! [`collision`] turns a robot's collision geometry into parry3d shapes on the model's
-//! bodies, with the body pairs to test.
+//! bodies, with the body pairs to test; [`contact`] finds a robot's contacts with them
+//! (the core's [`lagrange::contact::ContactDetector`]); [`world`] steps robots and
+//! rapier3d rigid bodies together, coupled by those contacts.
 //!
 //! ## How the model maps onto rapier
 //!

@@ -13,7 +13,11 @@
 //!   index into the step's [`ExternalBody`](lagrange::contact::ExternalBody) slice),
 //!   through parry3d's contact manifolds, in parry's `f32`;
 //! - the robot's own body pairs of [`collision_pairs`](crate::collision::collision_pairs)
-//!   (bodies joined by a joint are never tested).
+//!   (bodies joined by a joint are never tested); a pair's contacts are on its higher
+//!   body, touching the lower (`Touches::Static` when that is the world, body 0).
+//!
+//! Shapes on body 0 (the world and what is welded to it) meet only free bodies: the
+//! ground and static shapes cannot push what does not move.
 //!
 //! Every contact is world frame: its normal points from the other side into the robot
 //! body, its distance is negative when the surfaces interpenetrate, its point is halfway
