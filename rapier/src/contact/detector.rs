@@ -19,7 +19,6 @@ use crate::convert::{from_real, from_vector, to_pose};
 /// ([`RobotDetector::free_shape_mut`]) before each step.
 pub struct RobotDetector {
     shapes: Vec<BodyShape>,
-    n_bodies: usize,
     /// Pairs of shape indices `[i, j]` on bodies `a < b` that the collision pairs test;
     /// contacts are on body `b`, touching `a` (`Static` when `a` is the world).
     self_pairs: Vec<[usize; 2]>,
@@ -74,7 +73,6 @@ impl RobotDetector {
         }
         let n = shapes.len();
         let detector = Self {
-            n_bodies,
             self_caches: (0..self_pairs.len()).map(|_| PairCache::default()).collect(),
             self_pairs,
             ground: None,
@@ -101,11 +99,6 @@ impl RobotDetector {
     /// The robot's shapes.
     pub fn shapes(&self) -> &[BodyShape] {
         &self.shapes
-    }
-
-    /// The number of bodies of the model the detector was built for (world included).
-    pub fn n_bodies(&self) -> usize {
-        self.n_bodies
     }
 
     /// The shape-index pairs tested for self-collision.

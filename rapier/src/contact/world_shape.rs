@@ -17,7 +17,8 @@ pub struct WorldShape {
 
 /// A shape on a free rigid body: its contacts with the robot carry
 /// `Touches::External(body)`, the body's index in the `ExternalBody` slice given to
-/// [`lagrange::simulate::Simulator::step_with_contacts`].
+/// [`lagrange::simulate::Simulator::step_with_contacts`] (which must hold it; the
+/// [`World`](crate::world::World) gives every body's).
 #[derive(Clone)]
 pub struct FreeShape {
     /// Index of the body in the step's `ExternalBody` slice.

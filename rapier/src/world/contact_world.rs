@@ -22,6 +22,8 @@ pub struct World {
     /// The bodies as the robots' contact solve sees them (reused every step).
     external: Vec<ExternalBody>,
     ground: Option<Ground>,
+    /// The rapier body of the ground.
+    ground_body: Option<RigidBodyHandle>,
     statics: Vec<WorldShape>,
     /// \[m/s²\] gravity, world frame.
     gravity: Vector3<f64>,
@@ -63,6 +65,7 @@ impl World {
             bodies: Vec::new(),
             external: Vec::new(),
             ground: None,
+            ground_body: None,
             statics: Vec::new(),
             gravity,
             dt,
@@ -70,14 +73,19 @@ impl World {
         })
     }
 
-    /// Adds the ground plane z = `ground.height` (a fixed rapier half-space, and every
-    /// robot's ground). Errors: a surface or height out of range.
+    /// Sets the ground plane z = `ground.height` (a fixed rapier half-space, and every
+    /// robot's ground), replacing any earlier one. Errors: a surface or height out of
+    /// range.
     pub fn set_ground(&mut self, ground: Ground) -> Result<(), WorldError> {
         for robot in &mut self.robots {
             robot.detector.set_ground(Some(ground))?;
         }
+        if let Some(old) = self.ground_body.take() {
+            self.physics.remove_body(old);
+        }
         let x_world_ground = Transform::from_translation(Vector3::new(0.0, 0.0, ground.height));
-        self.insert_fixed(SharedShape::halfspace(parry3d::math::Vector::Z), &x_world_ground, ground.surface);
+        let halfspace = SharedShape::halfspace(parry3d::math::Vector::Z);
+        self.ground_body = Some(self.insert_fixed(halfspace, &x_world_ground, ground.surface));
         self.ground = Some(ground);
         Ok(())
     }
@@ -93,11 +101,18 @@ impl World {
         Ok(self.statics.len() - 1)
     }
 
-    fn insert_fixed(&mut self, shape: SharedShape, x_world_shape: &Transform, surface: lagrange_cad::Surface) {
+    /// A fixed rapier body with `shape` as its collider, at `x_world_shape`.
+    fn insert_fixed(
+        &mut self,
+        shape: SharedShape,
+        x_world_shape: &Transform,
+        surface: lagrange_cad::Surface,
+    ) -> RigidBodyHandle {
         let body = self.physics.insert_body(RigidBodyBuilder::fixed().pose(to_pose(x_world_shape)));
         let collider =
             ColliderBuilder::new(shape).friction(to_real(surface.friction)).restitution(to_real(surface.restitution));
         self.physics.insert_collider(collider, Some(body));
+        body
     }
 
     /// Adds a dynamic body and returns its index (the one its contacts name,
