@@ -5,50 +5,22 @@
 
 mod common;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
-use common::load_urdf;
+use common::{floating, folding_arm};
 use lagrange::contact::{ContactDetector, Touches};
 use lagrange::{Data, Transform, forward_kinematics};
 use lagrange_cad::Surface;
 use lagrange_rapier::collision::MeshMode;
 use lagrange_rapier::contact::{FreeShape, Ground, RobotDetector, WorldShape};
+use lagrange_test_support::allocations::{Counting, allocations_in};
 use nalgebra::{DVector, Vector3};
 use parry3d::shape::SharedShape;
-
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|a| a.set(a.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-const INERTIAL: &str =
-    r#"<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
-
 #[test]
 fn detection_allocates_nothing_after_the_first() {
-    let urdf = format!(
-        r#"<robot name="alloc_box"><link name="body">{INERTIAL}<collision><geometry><box size="0.5 0.5 0.5"/></geometry></collision></link></robot>"#
-    );
-    let cube = load_urdf("alloc_box", &urdf).with_floating_base().expect("floats");
+    let cube = floating("alloc_box", r#"<box size="0.5 0.5 0.5"/>"#);
     let mut detector = RobotDetector::from_robot(&cube.robot, &cube.collision, MeshMode::ConvexHull).expect("builds");
     detector.set_ground(Some(Ground { height: 0.0, surface: Surface::DEFAULT })).expect("ground");
     let wall = Transform::from_translation(Vector3::new(0.75 - 1e-3, 0.0, 0.25));
@@ -58,16 +30,7 @@ fn detection_allocates_nothing_after_the_first() {
     let ball = FreeShape { body: 0, shape: SharedShape::ball(0.25), x_world_shape: ball, surface: Surface::DEFAULT };
     detector.add_free(ball).expect("free");
 
-    let arm = format!(
-        r#"<robot name="alloc_arm">
-  <link name="base"><collision><origin xyz="0 0 0.05"/><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
-  <link name="upper">{INERTIAL}<collision><origin xyz="0 0 0.25"/><geometry><box size="0.1 0.1 0.5"/></geometry></collision></link>
-  <link name="fore">{INERTIAL}<collision><origin xyz="0 0 0.25"/><geometry><box size="0.1 0.1 0.5"/></geometry></collision></link>
-  <joint name="shoulder" type="continuous"><parent link="base"/><child link="upper"/><origin xyz="0 0 0.1"/><axis xyz="0 1 0"/></joint>
-  <joint name="elbow" type="continuous"><parent link="upper"/><child link="fore"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/></joint>
-</robot>"#
-    );
-    let arm = load_urdf("alloc_arm", &arm);
+    let arm = folding_arm("alloc_arm");
     let mut arm_detector = RobotDetector::from_robot(&arm.robot, &arm.collision, MeshMode::ConvexHull).expect("builds");
 
     let (mut cube_data, mut arm_data) = (Data::new(cube.model()), Data::new(arm.model()));
@@ -87,10 +50,10 @@ fn detection_allocates_nothing_after_the_first() {
     let seen = |t: Touches| contacts.iter().any(|c| c.touches == t);
     assert!(seen(Touches::Static) && seen(Touches::External(0)), "{contacts:?}");
     assert!(contacts.iter().any(|c| c.body == 2), "the arm's self-collision");
-    let before = ALLOCATIONS.with(Cell::get);
-    for k in 1..20 {
-        run(&mut contacts, k);
-    }
-    let allocations = ALLOCATIONS.with(Cell::get) - before;
+    let allocations = allocations_in(|| {
+        for k in 1..20 {
+            run(&mut contacts, k);
+        }
+    });
     assert_eq!(allocations, 0, "{allocations} allocations in 19 detections");
 }

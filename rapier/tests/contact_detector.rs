@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::load_urdf;
+use common::{floating, folding_arm};
 use lagrange::contact::{Contact, ContactDetector, Touches};
 use lagrange::{Data, Transform, forward_kinematics};
 use lagrange_cad::{Description, Surface};
@@ -24,17 +24,6 @@ const F64_ABS: f64 = 1e-12;
 const F32_ABS: f64 = 1e-6;
 /// \[m\] the core's default margin.
 const MARGIN: f64 = 5e-3;
-
-const INERTIAL: &str =
-    r#"<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
-
-/// A one-link robot with `geometry` as its collision, its root floating.
-fn floating(name: &str, geometry: &str) -> Description {
-    let urdf = format!(
-        r#"<robot name="{name}"><link name="body">{INERTIAL}<collision><geometry>{geometry}</geometry></collision></link></robot>"#
-    );
-    load_urdf(name, &urdf).with_floating_base().expect("floats")
-}
 
 /// The detector's contacts with the robot at `q`.
 fn detect(description: &Description, detector: &mut RobotDetector, q: &[f64]) -> Vec<Contact> {
@@ -121,23 +110,9 @@ fn nothing_is_reported_beyond_the_margin() {
     }
 }
 
-/// A base box on the world, an upper arm on a hinge, a forearm folding back on the base.
-fn arm() -> Description {
-    let urdf = format!(
-        r#"<robot name="folding">
-  <link name="base"><collision><origin xyz="0 0 0.05"/><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
-  <link name="upper">{INERTIAL}<collision><origin xyz="0 0 0.25"/><geometry><box size="0.1 0.1 0.5"/></geometry></collision></link>
-  <link name="fore">{INERTIAL}<collision><origin xyz="0 0 0.25"/><geometry><box size="0.1 0.1 0.5"/></geometry></collision></link>
-  <joint name="shoulder" type="continuous"><parent link="base"/><child link="upper"/><origin xyz="0 0 0.1"/><axis xyz="0 1 0"/></joint>
-  <joint name="elbow" type="continuous"><parent link="upper"/><child link="fore"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/></joint>
-</robot>"#
-    );
-    load_urdf("folding", &urdf)
-}
-
 #[test]
 fn a_forearm_folded_onto_the_base_collides_and_adjacent_links_are_not_tested() {
-    let robot = arm();
+    let robot = folding_arm("folding");
     let mut detector = RobotDetector::from_robot(&robot.robot, &robot.collision, MeshMode::ConvexHull).expect("builds");
     // Only the base (world, body 0) and the forearm (body 2) are not joined.
     let bodies: Vec<[usize; 2]> =

@@ -9,8 +9,12 @@
 //! beside the checkout. When it is absent, every test that needs it says so on stderr
 //! with a line starting `SKIPPED:` and passes; what the repository keeps
 //! (`assets/cad_samples/`) is always tested.
+//!
+//! [`allocations`] counts allocations, for the tests that a hot path allocates nothing.
 
 use std::path::{Path, PathBuf};
+
+pub mod allocations;
 
 /// The environment variable that names the CAD sample collection.
 pub const SAMPLES_VARIABLE: &str = "LAGRANGE_CAD_SAMPLES";
