@@ -280,3 +280,19 @@ fn the_collision_table_gives_disabled_pairs_and_surfaces_with_documented_default
     assert_eq!(d.collision.surface("link1"), lagrange_cad::Surface { friction: 0.8, restitution: 0.2 });
     assert_eq!(d.collision.surface("link2"), lagrange_cad::Surface { friction: 0.3, restitution: 0.2 });
 }
+
+#[test]
+fn floating_base_true_lets_the_root_float_with_the_poses_and_initial_state_extended() {
+    let d = parse(
+        "name = \"r\"\nfloating_base = true\n[[dh]]\njoint = \"j\"\nkind = \"revolute\"\na = 1\nalpha = 0\nmass = 1\n\
+         [poses]\nup = [1.5]\n[initial]\npose = \"up\"\nqd = [0.25]\n",
+    );
+    let model = d.model();
+    assert!(model.has_floating_base());
+    assert_eq!((model.nq(), model.nv()), (8, 7));
+    assert_eq!(d.initial_q.as_slice(), [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.5]);
+    assert_eq!(d.initial_qd.as_slice(), [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.25]);
+    assert_eq!(d.pose("up").unwrap().as_slice(), [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.5]);
+    let fixed = parse("name = \"r\"\n[[dh]]\njoint = \"j\"\nkind = \"revolute\"\na = 1\nalpha = 0\nmass = 1\n");
+    assert!(!fixed.model().has_floating_base());
+}

@@ -143,18 +143,6 @@ fn a_reversed_joint_keeps_the_files_sign_of_q() {
 }
 
 #[test]
-fn without_ground_the_first_body_is_fixed_with_a_warning() {
-    let bodies = [B("A", false, [100.0, 0.0, 0.0]), B("B", false, [200.0, 0.0, 0.0])];
-    let robot = robot(&bodies, &[J("A", "B", "revolute", Z)]);
-    assert_eq!(robot.model.body_name(0), "A");
-    assert_eq!(robot.model.nv(), 1);
-    let inferred: Vec<_> = robot.report.of_kind(WarningKind::InferredJoint).collect();
-    assert_eq!(inferred.len(), 1);
-    assert_eq!(inferred[0].element, "<Body name=\"A\">");
-    assert!((robot.model.total_mass() - 2.0).abs() < 1e-15);
-}
-
-#[test]
 fn a_disconnected_body_is_welded_with_a_warning() {
     let bodies = [B("G", true, [0.0; 3]), B("A", false, [100.0, 0.0, 0.0]), B("Loose", false, [0.0, 0.0, 500.0])];
     let robot = robot(&bodies, &[J("G", "A", "revolute", Z)]);
@@ -231,4 +219,29 @@ fn two_bodies_with_one_name_are_an_error() {
 fn an_empty_model_is_an_error() {
     let e = parse_str(&file(&[], &[]), Path::new("graph.xml"), &SimscapeOptions::default()).err();
     assert!(matches!(&e, Some(ImportError::RootCount { .. })), "{e:?}");
+}
+
+#[test]
+fn a_model_without_ground_floats_at_its_export_pose() {
+    let bodies = [B("A", false, [100.0, 0.0, 0.0]), B("B", false, [200.0, 50.0, 0.0])];
+    let robot = robot(&bodies, &[J("A", "B", "revolute", Z)]);
+    let model = &robot.model;
+    assert!(model.has_floating_base());
+    assert_eq!((model.nq(), model.nv()), (8, 7));
+    assert_eq!(joint_names(&robot), [lagrange::ROOT_JOINT, "A--B"]);
+    let inferred: Vec<_> = robot.report.of_kind(WarningKind::InferredJoint).collect();
+    assert_eq!(inferred.len(), 1);
+    let warning = inferred[0];
+    assert_eq!(warning.element, "<Body name=\"A\">");
+    assert!((model.total_mass() - 2.0).abs() < 1e-15);
+    assert_eq!(
+        warning.message,
+        "the model has no ground, so it floats: a free-flyer `root_joint` joins body `A` to the world at its export pose"
+    );
+    // The neutral configuration is the export pose: B's centre of mass where the file puts it.
+    let mut data = Data::new(model);
+    let q = lagrange::configuration::neutral(model);
+    forward_kinematics(model, &mut data, &q);
+    let com = data.x_world_body[2].transform_point(&model.inertia(2).com());
+    assert!((com - Vector3::new(0.2, 0.05, 0.0)).norm() < 1e-12, "{com:?}");
 }

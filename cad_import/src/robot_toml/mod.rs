@@ -5,6 +5,7 @@
 //! name = "rr_arm"
 //! # source = "rr.urdf"        # a URDF (relative to this file) instead of [[dh]] rows
 //! gravity = [0.0, -9.81, 0.0] # m/s², world frame; (0, 0, −9.81) by default
+//! # floating_base = true      # the root link floats (a free-flyer `root_joint`); false by default
 //! dh_convention = "standard"  # or "modified" (Craig); standard by default
 //!
 //! [[dh]]                      # one row per joint, base to tip
@@ -36,7 +37,7 @@
 //! voltage_limit = 40.0        # V, optional
 //! current_limit = 10.0        # A, optional
 //!
-//! [poses]                     # one value per joint, model joint order
+//! [poses]                     # one value per joint, model joint order (a floating base's block is added)
 //! folded = [0.0, 3.0]
 //! [initial]                   # zero by default
 //! pose = "folded"             # or q = [..]
@@ -162,5 +163,12 @@ pub(crate) fn parse_with(
     if let Some(srdf) = companion.path(urdf.as_deref()) {
         srdf_reader::attach(&mut description, &srdf)?;
     }
-    Ok(description)
+    if !raw.floating_base {
+        return Ok(description);
+    }
+    description.with_floating_base().map_err(|source| ImportError::Build {
+        location: doc.key_location(&[Step::Key("floating_base")]),
+        element: "floating_base".to_string(),
+        source: Box::new(source),
+    })
 }

@@ -13,6 +13,8 @@ pub(crate) struct RawDescription {
     pub(crate) name: String,
     pub(crate) source: Option<String>,
     pub(crate) gravity: Option<Vec<f64>>,
+    #[serde(default)]
+    pub(crate) floating_base: bool,
     pub(crate) dh_convention: Option<RawConvention>,
     #[serde(default)]
     pub(crate) dh: Vec<RawDhRow>,

@@ -54,9 +54,9 @@
 //! - **Closed loops** (a parallel mechanism) are kept: every joint is in the graph
 //!   and the tree cuts the loops.
 //! - **Unconnected parts.** `smimport` gives a part that no mate connects a 6-DOF
-//!   joint (it floats); Lagrange has no floating joint, so the tree welds such parts
-//!   to the world at their export pose with a warning naming them (the rest of the
-//!   mechanism's dynamics are the same either way: nothing joins them to it).
+//!   joint (it floats); a CAD part without mates is almost always bolted on, so the
+//!   tree welds such parts to the world at their export pose with a warning naming
+//!   them. A model without any ground floats as a whole (a free-flyer root).
 //! - **The exporter's log** (`{stem}_error.txt` beside `{stem}.xml`, written when the
 //!   exporter could not translate something): each entry becomes a
 //!   [`WarningKind::ExporterMessage`](crate::WarningKind::ExporterMessage) warning

@@ -12,8 +12,8 @@
 //! coordinates at the export pose), which is then turned into a tree:
 //!
 //! - the root is the ground (several grounds are welded together); without one the
-//!   first body is welded to the world, with a warning (floating bases are not
-//!   supported);
+//!   model floats: a free-flyer `root_joint` joins the first body to the world at its
+//!   export pose, with a warning;
 //! - a spanning tree is chosen breadth-first from the root, joints in document
 //!   order; every joint left out closes a loop and is cut, with a
 //!   [`WarningKind::ClosedLoop`](crate::WarningKind::ClosedLoop) warning naming the

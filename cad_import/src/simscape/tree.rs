@@ -27,7 +27,7 @@ pub(crate) fn robot(graph: Graph, options: &SimscapeOptions) -> Result<Robot, Im
     let x_world_link = link_placements(&graph, &tree);
 
     let mut builder = ModelBuilder::new(&graph.name);
-    builder.gravity(options.gravity);
+    builder.gravity(options.gravity).floating_base(tree.floating);
     for (b, body) in graph.bodies.iter().enumerate() {
         let x_link_body = x_world_link[b].inverse().compose(&body.x_world_body);
         builder.add_link(&body.name, body_inertia(body, &x_link_body, &mut warnings));
@@ -62,6 +62,9 @@ pub(crate) fn robot(graph: Graph, options: &SimscapeOptions) -> Result<Robot, Im
 struct Tree {
     /// Index of the root body in [`Graph::bodies`].
     root: usize,
+    /// The model has no ground: the root floats (Simscape's six-degree-of-freedom
+    /// body), joined to the world by a free-flyer at its export pose.
+    floating: bool,
     /// Tree edges in the order they were found (breadth-first from the root).
     edges: Vec<Edge>,
 }
@@ -100,8 +103,8 @@ enum EdgeJoint {
 /// joints the reader could not map, which are left out too.
 fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, ImportError> {
     let n = graph.bodies.len();
-    let root = match graph.bodies.iter().position(|b| b.is_ground) {
-        Some(root) => root,
+    let (root, floating) = match graph.bodies.iter().position(|b| b.is_ground) {
+        Some(root) => (root, false),
         None => {
             let first = graph.bodies.first().ok_or_else(|| ImportError::RootCount {
                 location: graph.site.location.clone(),
@@ -109,11 +112,12 @@ fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, Imp
                 roots: Vec::new(),
             })?;
             let message = format!(
-                "the model has no ground; body `{}` is fixed to the world at its export pose (floating bases are not supported)",
+                "the model has no ground, so it floats: a free-flyer `{}` joins body `{}` to the world at its export pose",
+                lagrange::ROOT_JOINT,
                 first.name
             );
             warnings.push(first.site.warning(WarningKind::InferredJoint, message));
-            0
+            (0, true)
         }
     };
     let mut taken: HashSet<String> = graph.joints.iter().map(|j| j.name.clone()).collect();
@@ -153,7 +157,7 @@ fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, Imp
             let (Some(b), Some(r)) = (graph.bodies.get(body), graph.bodies.get(root)) else { break };
             if !b.is_ground {
                 let message = format!(
-                    "no joint connects body `{}` to the ground; it is welded to `{}` at its export pose (floating bodies are not supported)",
+                    "no joint connects body `{}` to the ground; it is welded to `{}` at its export pose (Simscape would let it float; a CAD part without mates is almost always bolted on)",
                     b.name, r.name
                 );
                 warnings.push(b.site.warning(WarningKind::InferredJoint, message));
@@ -185,7 +189,7 @@ fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, Imp
             }
         }
     }
-    Ok(Tree { root, edges })
+    Ok(Tree { root, floating, edges })
 }
 
 /// `name`, or `name#2`, `name#3`… if it is taken; the result is taken then.
