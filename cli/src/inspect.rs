@@ -29,16 +29,24 @@ pub fn run(model_path: &Path, load: &LoadArgs) -> Result<(), SourceError> {
             let _ = writeln!(out, "Format: {}", format.name());
         }
     }
-    let _ = writeln!(out, "{} moving joints, {} fixed joints, {} links\n", model.nv(), fixed, links);
+    let _ = writeln!(
+        out,
+        "{} moving joints ({} degrees of freedom, {} configuration coordinates), {} fixed joints, {} links\n",
+        model.n_joints(),
+        model.nv(),
+        model.nq(),
+        fixed,
+        links
+    );
     let root = model.frames().iter().position(|f| f.parent.is_none());
     if let Some(root) = root {
         write_tree(&mut out, model, root, "", true, true);
     }
     let mut data = Data::new(model);
-    let com = lagrange::center_of_mass(model, &mut data, &DVector::zeros(model.nv()));
+    let com = lagrange::center_of_mass(model, &mut data, &lagrange::configuration::neutral(model));
     let _ = writeln!(out);
     let _ = writeln!(out, "Total mass      {:.6} kg ({:.6} kg moving)", model.total_mass(), model.moving_mass());
-    let _ = writeln!(out, "Centre of mass  {} m at q = 0, moving bodies (world frame)", vec3(&com));
+    let _ = writeln!(out, "Centre of mass  {} m at the neutral configuration, moving bodies (world frame)", vec3(&com));
     let _ = writeln!(out, "Gravity         {} m/s²", vec3(&model.gravity()));
     write_actuators(&mut out, model);
     write_states(&mut out, &loaded);
@@ -249,6 +257,13 @@ fn describe_link(frame: &lagrange::Frame) -> String {
 }
 
 fn describe_joint(joint: &Joint) -> String {
+    match joint.kind {
+        JointKind::FreeFlyer => {
+            return format!("{} (floating: q [x y z qx qy qz qw], q̇ [vx vy vz wx wy wz])", joint.name);
+        }
+        JointKind::Spherical => return format!("{} (spherical: q [qx qy qz qw], q̇ [wx wy wz])", joint.name),
+        _ => {}
+    }
     let unit = if joint.kind == JointKind::Prismatic { ("m", "N", "m/s") } else { ("rad", "N m", "rad/s") };
     let mut s = format!("{} ({}) axis {}", joint.name, joint.kind.name(), vec3(&joint.axis));
     if let Some(l) = joint.limits {

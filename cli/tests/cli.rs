@@ -214,3 +214,18 @@ fn every_command_has_help() {
         assert!(text(&out.stdout).contains("Usage"));
     }
 }
+
+#[test]
+fn inspect_floating_base_shows_the_free_flyer_and_the_coordinates() {
+    let urdf = reference("solo12.urdf");
+    let out = lagrange(&["inspect", urdf.to_str().unwrap(), "--floating-base"], None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("13 moving joints (18 degrees of freedom, 19 configuration coordinates)"), "{stdout}");
+    assert!(
+        stdout.contains("[universe] massless\n└── root_joint (floating: q [x y z qx qy qz qw], q̇ [vx vy vz wx wy wz])"),
+        "{stdout}"
+    );
+    let out = lagrange(&["inspect", urdf.to_str().unwrap()], None);
+    assert!(text(&out.stdout).contains("12 moving joints (12 degrees of freedom, 12 configuration coordinates)"));
+}
