@@ -262,3 +262,95 @@ fn contact_with_the_adaptive_integrator_is_refused() {
     assert_eq!(sim.step_with_contacts(&mut state, &mut detector, &mut []), Err(SimError::ContactNeedsFixedStep));
     assert_eq!(sim.contact_settings(), &ContactSettings::default());
 }
+
+/// The box with a flap hinged on its top +x edge about y: limits ±0.6 rad (enforced)
+/// and Coulomb friction 0.02 N m on the hinge.
+fn box_with_flap() -> Model {
+    let [a, b, c] = HALF;
+    let mut builder = ModelBuilder::new("box_with_flap");
+    builder.add_link(
+        "box",
+        SpatialInertia::from_mass_com_inertia(
+            MASS,
+            Vector3::zeros(),
+            inertia::solid_box(MASS, 2.0 * a, 2.0 * b, 2.0 * c),
+        ),
+    );
+    let flap = SpatialInertia::from_mass_com_inertia(
+        0.3,
+        Vector3::new(0.1, 0.0, 0.0),
+        inertia::solid_box(0.3, 0.2, 0.2, 0.01),
+    );
+    builder.add_link("flap", flap);
+    let mut hinge = JointSpec::new(
+        "hinge",
+        JointType::Moving(JointKind::Revolute),
+        "box",
+        "flap",
+        Transform::from_translation(Vector3::new(a, 0.0, c)),
+        Vector3::y(),
+    );
+    hinge.limits = Some(PositionLimits { lower: -0.6, upper: 0.6, enforced: true });
+    hinge.actuator = Actuator { joint_coulomb: actuator::Coulomb::symmetric(0.02), ..Actuator::default() };
+    builder.add_joint(hinge).floating_base(true);
+    builder.build().unwrap()
+}
+
+/// The box's corners and the flap's two tip corners against the plane z = 0.
+struct FlapOnPlane;
+
+impl ContactDetector for FlapOnPlane {
+    fn detect(&mut self, model: &Model, data: &Data, margin: f64, contacts: &mut Vec<Contact>) {
+        BoxOnPlane { friction: 0.8, restitution: 0.0 }.detect(model, data, margin, contacts);
+        for y in [-0.1, 0.1] {
+            let p = data.x_world_body[2].transform_point(&Vector3::new(0.2, y, 0.0));
+            if p.z < margin {
+                let (point, distance) = (p - Vector3::z() * (0.5 * p.z), p.z);
+                let contact = Contact {
+                    body: 2,
+                    touches: Touches::Static,
+                    point,
+                    normal: Vector3::z(),
+                    distance,
+                    friction: 0.8,
+                    restitution: 0.0,
+                };
+                contacts.push(contact);
+            }
+        }
+    }
+}
+
+#[test]
+fn stops_and_sticking_are_solved_with_the_contacts() {
+    let model = box_with_flap();
+    let mut sim = Simulator::new(model.clone(), Integrator::Rk4, 1e-3).unwrap();
+    let mut q = configuration::neutral(&model);
+    q[2] = 0.3;
+    q[7] = 0.3;
+    let mut qd = DVector::zeros(model.nv());
+    qd.copy_from_slice(&[0.2, 0.0, 0.0, 0.5, -1.0, 0.3, 6.0]);
+    let mut state = SimState::new(q, qd);
+    let mut detector = FlapOnPlane;
+    let e0 = sim.mechanical_energy(&state);
+    let (mut previous, mut worst_gain, mut largest_kinetic, mut at_stop) = (e0, 0.0_f64, 0.0_f64, false);
+    for _ in 0..4000 {
+        sim.step_with_contacts(&mut state, &mut detector, &mut []).unwrap();
+        let e = sim.mechanical_energy(&state);
+        worst_gain = worst_gain.max(e - previous);
+        previous = e;
+        largest_kinetic = largest_kinetic.max(kinetic_energy(&model, &mut Data::new(&model), &state.q, &state.qd));
+        assert!(state.q[7].abs() <= 0.6 + 1e-12, "the flap stays within its stops: {}", state.q[7]);
+        at_stop |= (state.q[7].abs() - 0.6).abs() < 1e-12;
+    }
+    let e = &state.energy;
+    let balance = sim.mechanical_energy(&state) - e0 - (e.contact - e.impacts - e.friction);
+    eprintln!(
+        "box with flap: worst gain {worst_gain:.1e} J, ledger off by {balance:.1e} J, contact {:.4} J, impacts {:.4} J, friction {:.4} J",
+        e.contact, e.impacts, e.friction
+    );
+    assert!(at_stop, "the flap hit a stop");
+    assert!(worst_gain <= 1e-9 * largest_kinetic, "gained {worst_gain} J in a step");
+    assert!(balance.abs() < 1e-8 * largest_kinetic, "ledger off by {balance} J");
+    assert!(state.qd.amax() < 1e-6, "at rest after 4 s: {:?}", state.qd.as_slice());
+}

@@ -15,6 +15,17 @@ use super::{Contact, ContactSettings, ExternalBody, Touches};
 use crate::data::Data;
 use crate::model::Model;
 
+/// How a held joint's row bounds its impulse.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Hold {
+    /// Against its lower stop: the impulse may only push q̇ up.
+    Lower,
+    /// Against its upper stop: the impulse may only push q̇ down.
+    Upper,
+    /// Sticking or locked: any impulse holds q̇ at zero.
+    Both,
+}
+
 /// A contact with what the solve gave it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactImpulse {
@@ -52,6 +63,12 @@ pub struct ContactSolver {
     column: DVector<f64>,
     /// \[m/s\] a robot velocity change (the position correction's).
     pub(crate) pseudo_velocity: DVector<f64>,
+    /// The held joints' rows: velocity index and bounds.
+    holds: Vec<(usize, Hold)>,
+    /// Per held joint: column of D⁻¹ (nv entries), its diagonal entry, its impulse.
+    hold_response: Vec<f64>,
+    hold_diagonal: Vec<f64>,
+    hold_lambda: Vec<f64>,
 }
 
 impl ContactSolver {
@@ -70,6 +87,10 @@ impl ContactSolver {
             factor: DMatrix::zeros(nv, nv),
             column: DVector::zeros(nv),
             pseudo_velocity: DVector::zeros(nv),
+            holds: Vec::new(),
+            hold_response: Vec::new(),
+            hold_diagonal: Vec::new(),
+            hold_lambda: Vec::new(),
         }
     }
 
@@ -80,8 +101,16 @@ impl ContactSolver {
 
     /// Prepares `contacts` at the configuration whose poses and mass matrix are in
     /// `data` (after [`crate::crba`]): contact frames, Jacobians, the robot's responses
-    /// and the Delassus blocks. `bodies` are the free bodies contacts may touch.
-    pub(crate) fn prepare(&mut self, model: &Model, data: &mut Data, contacts: &[Contact], bodies: &[ExternalBody]) {
+    /// and the Delassus blocks, and the rows of the held joints `holds`. `bodies` are
+    /// the free bodies contacts may touch.
+    pub(crate) fn prepare(
+        &mut self,
+        model: &Model,
+        data: &mut Data,
+        contacts: &[Contact],
+        holds: &[(usize, Hold)],
+        bodies: &[ExternalBody],
+    ) {
         let (m, nv) = (contacts.len(), self.nv);
         self.jacobian.resize(3 * nv * m, 0.0);
         self.response.resize(3 * nv * m, 0.0);
@@ -123,6 +152,22 @@ impl ContactSolver {
                 }
                 self.response[3 * nv * c + r * nv..3 * nv * c + (r + 1) * nv].copy_from_slice(self.column.as_slice());
             }
+        }
+        self.holds.clear();
+        self.holds.extend_from_slice(holds);
+        self.hold_response.resize(nv * holds.len(), 0.0);
+        self.hold_diagonal.resize(holds.len(), 0.0);
+        self.hold_lambda.clear();
+        self.hold_lambda.resize(holds.len(), 0.0);
+        for (h, &(v, _)) in holds.iter().enumerate() {
+            self.column.fill(0.0);
+            self.column[v] = 1.0;
+            match &cholesky {
+                Some(ch) => ch.solve_mut(&mut self.column),
+                None => self.column.fill(f64::NAN),
+            }
+            self.hold_diagonal[h] = self.column[v];
+            self.hold_response[nv * h..nv * (h + 1)].copy_from_slice(self.column.as_slice());
         }
         self.factor = cholesky.map_or_else(|| DMatrix::zeros(nv, nv), |ch| ch.unpack());
         for (c, contact) in contacts.iter().enumerate() {
@@ -177,11 +222,48 @@ impl ContactSolver {
                 self.step_impulse(c, contact, &Vector3::new(0.0, delta.x, delta.y), qd, bodies);
                 largest = largest.max((self.relative_velocity(c, contact, qd, bodies) - start).amax());
             }
+            largest = largest.max(self.sweep_holds(qd));
             if largest < settings.tolerance {
                 return sweep;
             }
         }
         settings.max_iterations
+    }
+
+    /// One Gauss–Seidel pass over the held joints' rows; the largest velocity change.
+    fn sweep_holds(&mut self, qd: &mut DVector<f64>) -> f64 {
+        let nv = self.nv;
+        let mut largest = 0.0_f64;
+        for (h, &(v, hold)) in self.holds.iter().enumerate() {
+            let w = self.hold_diagonal[h];
+            if !(w > 0.0) {
+                continue;
+            }
+            let old = self.hold_lambda[h];
+            let wanted = old - qd[v] / w;
+            let new = match hold {
+                Hold::Lower => wanted.max(0.0),
+                Hold::Upper => wanted.min(0.0),
+                Hold::Both => wanted,
+            };
+            let delta = new - old;
+            self.hold_lambda[h] = new;
+            for (x, r) in qd.iter_mut().zip(&self.hold_response[nv * h..nv * (h + 1)]) {
+                *x += r * delta;
+            }
+            largest = largest.max((delta * w).abs());
+        }
+        largest
+    }
+
+    /// Sets exactly to zero the velocity of every held joint the solve holds (two-sided,
+    /// or one-sided with an impulse), as the sticking logic of the next step expects.
+    pub(crate) fn zero_held(&self, qd: &mut DVector<f64>) {
+        for (h, &(v, hold)) in self.holds.iter().enumerate() {
+            if hold == Hold::Both || self.hold_lambda[h] != 0.0 {
+                qd[v] = 0.0;
+            }
+        }
     }
 
     /// Adds `delta` (contact frame) to contact `c`'s impulse and applies it.
@@ -210,6 +292,7 @@ impl ContactSolver {
     /// Forgets the accumulated impulses (before a second solve on the same contacts).
     pub(crate) fn reset_impulses(&mut self) {
         self.lambda.iter_mut().for_each(|l| *l = Vector3::zeros());
+        self.hold_lambda.iter_mut().for_each(|l| *l = 0.0);
     }
 
     /// [m/s] relative velocity of contact `c` in its frame (normal, tangents).

@@ -9,7 +9,7 @@ use super::layout::Layout;
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
-use crate::contact::{Contact, ContactDetector, ContactImpulse, ContactSettings, ContactSolver, ExternalBody};
+use crate::contact::{Contact, ContactDetector, ContactImpulse, ContactSettings, ContactSolver, ExternalBody, Hold};
 use crate::model::{BuildError, JointKind, Model, PositionLimits, validate_model};
 use crate::spatial::Force;
 
@@ -134,6 +134,8 @@ struct ContactWork {
     qd_before: DVector<f64>,
     /// The state after the trial move of positions.
     moved: SimState,
+    /// The held joints of the step (velocity index and side).
+    holds: Vec<(usize, Hold)>,
 }
 
 /// Buffers.
@@ -255,6 +257,7 @@ impl Simulator {
                 still_bodies: Vec::new(),
                 qd_before: DVector::zeros(n),
                 moved: SimState::new(DVector::zeros(model.nq()), DVector::zeros(n)),
+                holds: Vec::with_capacity(n),
             },
             config: Config {
                 external: vec![Force::zero(); model.n_bodies()],
@@ -438,9 +441,11 @@ impl Simulator {
 
     /// Advances `state` by one step `dt` with contact: the smooth step, then the
     /// contacts `detector` finds at the new poses solved as one velocity-level problem
-    /// (see [`crate::contact`]), with the free `bodies` the robot may touch (their
-    /// velocities, predicted to the step's end, change by the contacts' impulses), then
-    /// joint stops and sticking. The contact impulses act as constant forces over the
+    /// (see [`crate::contact`]) together with the joint stops and Coulomb sticking (one
+    /// solve: a joint against its stop is a one-sided row, a sticking or locked joint a
+    /// two-sided one; their losses are then booked in the ledger's `contact`), with the
+    /// free `bodies` the robot may touch (their velocities, predicted to the step's end,
+    /// change by the contacts' impulses). The contact impulses act as constant forces over the
     /// step: positions move by the share of the velocity change the integrator gives a
     /// constant acceleration (dt for semi-implicit Euler, dt/2 for RK4). Penetration
     /// beyond [`ContactSettings::slop`] is corrected by moving positions only. The
@@ -462,8 +467,12 @@ impl Simulator {
         self.check_state(state)?;
         let start = self.mechanical_energy(state);
         self.smooth_fixed_step(state, self.dt, rk4);
-        self.solve_contacts(state, detector, bodies, if rk4 { 0.5 * self.dt } else { self.dt }, start);
-        self.stops_and_sticking(state);
+        self.clamp_past_stops(state);
+        let stopping = self.select_held(state);
+        let k = if rk4 { 0.5 * self.dt } else { self.dt };
+        if !self.solve_contacts(state, detector, bodies, k, start) && stopping {
+            self.stop_joints(state);
+        }
         self.check_finite(state)
     }
 
@@ -664,6 +673,7 @@ impl Simulator {
     /// Finds the contacts at `state`'s poses and solves them (see
     /// [`Self::step_with_contacts`]); `k` [s] is how far positions move per unit of
     /// velocity change, `start` \[J\] the robot's energy at the step's start.
+    /// Whether there were contacts (otherwise nothing was done, held joints included).
     fn solve_contacts(
         &mut self,
         state: &mut SimState,
@@ -671,7 +681,7 @@ impl Simulator {
         bodies: &mut [ExternalBody],
         k: f64,
         start: f64,
-    ) {
+    ) -> bool {
         let model = &self.config.model;
         let c = &mut self.contact;
         let data = &mut self.work.scratch.data;
@@ -680,7 +690,17 @@ impl Simulator {
         detector.detect(model, data, c.settings.margin, &mut c.contacts);
         c.solver.results.clear();
         if c.contacts.is_empty() {
-            return;
+            return false;
+        }
+        // The held joints join the solve: one-sided against a stop, two-sided otherwise.
+        c.holds.clear();
+        for (v, _) in self.work.members.iter().enumerate().filter(|(_, m)| **m) {
+            let hold = match enforced_limits(model, v, &state.q) {
+                Some((l, q)) if q <= l.lower => Hold::Lower,
+                Some((l, q)) if q >= l.upper => Hold::Upper,
+                _ => Hold::Both,
+            };
+            c.holds.push((v, hold));
         }
         let energy = |data: &mut crate::Data, state: &SimState| {
             crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q)
@@ -688,7 +708,7 @@ impl Simulator {
         let before = energy(data, state);
         let bodies_before: f64 = bodies.iter().map(kinetic_energy_of).sum();
         crate::crba(model, data, &state.q);
-        c.solver.prepare(model, data, &c.contacts, bodies);
+        c.solver.prepare(model, data, &c.contacts, &c.holds, bodies);
         // Velocity targets: an open contact may close to touching by the step's end; a
         // touching one stops (or bounces back, for an impact faster than the threshold).
         for (i, contact) in c.contacts.iter().enumerate() {
@@ -704,6 +724,7 @@ impl Simulator {
         }
         c.qd_before.copy_from(&state.qd);
         c.solver.solve_velocities(&c.contacts, &mut state.qd, bodies, &c.settings, true);
+        c.solver.zero_held(&mut state.qd);
         for (i, contact) in c.contacts.iter().enumerate() {
             let impulse = c.solver.world_impulse(i);
             c.solver.results.push(ContactImpulse { contact: *contact, impulse, force: impulse / self.dt });
@@ -749,6 +770,7 @@ impl Simulator {
         c.solver.pseudo_velocity = shift_by;
         crate::configuration::normalize(model, state.q.as_mut_slice());
         state.energy.contact += energy(data, state) - before;
+        true
     }
 
     /// Decides which joints are held for the coming step: those at rest with Coulomb
@@ -828,6 +850,15 @@ impl Simulator {
     /// The mechanical energy both change is booked as impact losses, so the ledger
     /// balances.
     fn stops_and_sticking(&mut self, state: &mut SimState) {
+        self.clamp_past_stops(state);
+        if self.select_held(state) {
+            self.stop_joints(state);
+        }
+    }
+
+    /// Puts the joints that passed a stop during the step back on it, booking the
+    /// mechanical energy that changes as impact losses.
+    fn clamp_past_stops(&mut self, state: &mut SimState) {
         let nv = self.config.model.nv();
         if (0..nv).any(|k| past_stop(&self.config.model, k, &state.q).is_some()) {
             let before = self.mechanical_energy(state);
@@ -841,18 +872,15 @@ impl Simulator {
             }
             state.energy.impacts += before - self.mechanical_energy(state);
         }
-        self.stop_joints(state);
     }
 
-    /// Zeroes the velocities of every joint that must stop (and keeps locked ones at
-    /// zero) with one generalized impulse Δq̇ = M⁻¹ Eλ: Gauss–Seidel on λ. Allocates
-    /// nothing.
-    fn stop_joints(&mut self, state: &mut SimState) {
-        let n = self.config.model.nv();
+    /// Marks in `work.members` the joints held after the step: those against a stop
+    /// moving into it, those whose velocity crossed zero against Coulomb friction, and
+    /// the locked ones. Whether any but locked ones must be stopped.
+    fn select_held(&mut self, state: &SimState) -> bool {
         let model = &self.config.model;
-        let w = &mut self.work;
         let mut any = false;
-        for (k, member) in w.members.iter_mut().enumerate() {
+        for (k, member) in self.work.members.iter_mut().enumerate() {
             let at_stop = enforced_limits(model, k, &state.q)
                 .is_some_and(|(l, q)| (q <= l.lower && state.qd[k] < 0.0) || (q >= l.upper && state.qd[k] > 0.0));
             let d = self.modes.direction[k];
@@ -860,9 +888,15 @@ impl Simulator {
             *member = at_stop || crossed || self.modes.locked[k];
             any |= at_stop || crossed;
         }
-        if !any {
-            return;
-        }
+        any
+    }
+
+    /// Zeroes the velocities of the joints [`Self::select_held`] marked with one
+    /// generalized impulse Δq̇ = M⁻¹ Eλ: Gauss–Seidel on λ. Allocates nothing.
+    fn stop_joints(&mut self, state: &mut SimState) {
+        let n = self.config.model.nv();
+        let model = &self.config.model;
+        let w = &mut self.work;
         let before = crate::kinetic_energy(model, &mut w.scratch.data, &state.q, &state.qd);
         crate::crba(model, &mut w.scratch.data, &state.q);
         w.factor.copy_from(&w.scratch.data.mass_matrix);
