@@ -236,7 +236,8 @@ impl ContactSolver {
         let mut largest = 0.0_f64;
         for (h, &(v, hold)) in self.holds.iter().enumerate() {
             let w = self.hold_diagonal[h];
-            if !(w > 0.0) {
+            // A singular mass matrix leaves NaN here; such a row cannot be held.
+            if w.is_nan() || w <= 0.0 {
                 continue;
             }
             let old = self.hold_lambda[h];
