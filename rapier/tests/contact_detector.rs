@@ -132,6 +132,22 @@ fn a_forearm_folded_onto_the_base_collides_and_adjacent_links_are_not_tested() {
     }
     let deepest = contacts.iter().map(|c| c.distance).fold(f64::INFINITY, f64::min);
     assert!((deepest - -0.05 * theta.sin()).abs() < F32_ABS, "{deepest}");
+    // With a floating base the base is body 1, a robot body: the forearm (body 3)
+    // touches it, and adjacent pairs are still left out.
+    let robot = folding_arm("folding_floating").with_floating_base().expect("floats");
+    let mut detector = RobotDetector::from_robot(&robot.robot, &robot.collision, MeshMode::ConvexHull).expect("builds");
+    let bodies: Vec<[usize; 2]> =
+        detector.self_pairs().iter().map(|[i, j]| [detector.shapes()[*i].body, detector.shapes()[*j].body]).collect();
+    assert_eq!(bodies, vec![[1, 3]]);
+    let q = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, theta, std::f64::consts::PI - 2.0 * theta];
+    let contacts = detect(&robot, &mut detector, &q);
+    assert!(!contacts.is_empty());
+    for c in &contacts {
+        assert_eq!((c.body, c.touches), (3, Touches::Robot(1)), "{c:?}");
+        assert!((c.normal - Vector3::z()).norm() < F32_ABS, "{}", c.normal);
+    }
+    let deepest = contacts.iter().map(|c| c.distance).fold(f64::INFINITY, f64::min);
+    assert!((deepest - -0.05 * theta.sin()).abs() < F32_ABS, "{deepest}");
 }
 
 #[test]
