@@ -84,7 +84,16 @@ impl Scene {
         if !args.wants_world() {
             return Ok(Scene::Alone(Box::new((simulator, state))));
         }
-        let detector = RobotDetector::from_robot(&loaded.robot, &loaded.collision, MeshMode::ConvexHull)?;
+        let mut detector = RobotDetector::from_robot(&loaded.robot, &loaded.collision, MeshMode::ConvexHull)?;
+        // Links whose hulls overlap at the start touch by design, not by contact.
+        let model = simulator.model();
+        for [a, b] in detector.disable_pairs_touching_at(model, &state.q) {
+            eprintln!(
+                "note: links `{}` and `{}` overlap at the initial state; their pair is not tested for self-collision",
+                model.body_name(a),
+                model.body_name(b)
+            );
+        }
         let mut world = World::new(simulator.dt(), simulator.model().gravity())?;
         world.add_robot(simulator, state, detector)?;
         let surface = Surface { friction: args.friction, restitution: 0.0 };

@@ -54,6 +54,11 @@ pub struct SimulateArgs {
     /// `qd=V1,V2,…`; repeatable. Default: the model's default pose, at rest.
     #[arg(long = "initial", value_name = "STATE")]
     pub initial: Vec<String>,
+    /// Track position and velocity targets with per-joint PD, τ = KP (q* − q) + KD (q̇* − q̇)
+    /// [N m/rad, N m s/rad], instead of computed torque (which cannot see contact forces:
+    /// a standing robot needs PD).
+    #[arg(long, value_name = "KP,KD", value_parser = parse_gains)]
+    pub pd: Option<(f64, f64)>,
     #[command(flatten)]
     pub friction: FrictionArgs,
     #[command(flatten)]
@@ -134,6 +139,10 @@ pub fn run(model_path: &Path, args: &SimulateArgs, load: &LoadArgs) -> Result<()
     };
     let schedule = CommandSchedule::parse(&model, &args.commands)?;
     let mut sim = Simulator::new(model, integrator, args.dt)?;
+    if let Some((kp, kd)) = args.pd {
+        let gains = vec![lagrange::simulate::Gains { kp, kd }; sim.model().nv()];
+        sim.set_controller(lagrange::simulate::Controller::Pd, &gains)?;
+    }
     if args.friction.no_friction {
         sim = sim.without_source_friction();
     }
@@ -255,5 +264,18 @@ fn summarize(sim: &Simulator, state: &SimState, trajectory: &Trajectory) {
             "contacts: {last} at the end, at most {most} at once; largest penetration {deepest:.3e} m; contact energy {:.6} J",
             e.contact
         );
+    }
+}
+
+/// `KP,KD`: two finite numbers ≥ 0.
+fn parse_gains(text: &str) -> Result<(f64, f64), String> {
+    let numbers: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("`{text}` is not two numbers KP,KD"))?;
+    match numbers[..] {
+        [kp, kd] if kp.is_finite() && kd.is_finite() && kp >= 0.0 && kd >= 0.0 => Ok((kp, kd)),
+        _ => Err(format!("`{text}`: expected KP,KD, two finite numbers ≥ 0 [N m/rad, N m s/rad]")),
     }
 }

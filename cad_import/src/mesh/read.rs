@@ -44,7 +44,7 @@ pub fn read(path: &Path, scale: Vector3<f64>) -> Result<TriangleMesh, MeshError>
     })?;
     let loader = mesh_loader::Loader::default();
     let scene = match extension.as_str() {
-        "stl" => loader.load_stl_from_slice(&bytes, path),
+        "stl" => loader.load_stl_from_slice(&binary_stl_without_solid(bytes), path),
         "obj" => loader.load_obj_from_slice(&bytes, path),
         "dae" => loader.load_collada_from_slice(&bytes, path),
         "" => return Err(error(MeshProblem::UnsupportedFormat { format: "a file without extension".into() })),
@@ -84,4 +84,17 @@ pub fn load(shape: &LinkGeometry) -> Result<Option<TriangleMesh>, MeshError> {
         return Err(MeshError { file: uri.clone(), link: Some(shape.link.clone()), problem: MeshProblem::Unresolved });
     };
     read(path, *scale).map(Some).map_err(|e| MeshError { link: Some(shape.link.clone()), ..e })
+}
+
+/// A binary STL whose 80-byte header begins with `solid` (SolidWorks and others write
+/// their ASCII keyword there) with that word changed, so that mesh-loader 0.1 does not
+/// take it for ASCII and fail at byte 83. A file is binary when its size is exactly
+/// 84 bytes plus 50 per triangle of the count at bytes 80–83.
+fn binary_stl_without_solid(mut bytes: Vec<u8>) -> Vec<u8> {
+    let count = bytes.get(80..84).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]) as u64);
+    let binary = count.is_some_and(|n| 84 + 50 * n == bytes.len() as u64);
+    if binary && bytes.starts_with(b"solid") {
+        bytes[..5].copy_from_slice(b"SOLID");
+    }
+    bytes
 }

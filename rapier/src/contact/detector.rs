@@ -163,6 +163,51 @@ impl RobotDetector {
         self.free.get_mut(k)
     }
 
+    /// Stops testing the body pairs whose shapes already overlap at configuration `q`
+    /// (MoveIt's setup assistant disables such pairs for its SRDFs): a CAD model's
+    /// convex hulls of neighbouring links often overlap by design, and contact would
+    /// push them apart. Returns the body pairs `[a, b]` (a < b) no longer tested.
+    pub fn disable_pairs_touching_at(&mut self, model: &Model, q: &nalgebra::DVector<f64>) -> Vec<[usize; 2]> {
+        let mut data = Data::new(model);
+        lagrange::forward_kinematics(model, &mut data, q);
+        self.pose_shapes(&data);
+        let mut contacts = Vec::new();
+        let mut removed: Vec<[usize; 2]> = Vec::new();
+        for (pair, cache) in self.self_pairs.iter().zip(&mut self.self_caches) {
+            let [i, j] = *pair;
+            let (a, b) = (&self.shapes[i], &self.shapes[j]);
+            let robot = RobotSide { body: b.body, shape: &*b.shape, pose: &self.poses[j], surface: b.surface };
+            let other =
+                OtherSide { touches: Touches::Static, shape: &*a.shape, pose: &self.poses[i], surface: a.surface };
+            contacts.clear();
+            narrow::contacts(cache, &robot, &other, 0.0, &mut contacts);
+            if contacts.iter().any(|c| c.distance < 0.0) && !removed.contains(&[a.body, b.body]) {
+                removed.push([a.body, b.body]);
+            }
+        }
+        let keep: Vec<bool> = self
+            .self_pairs
+            .iter()
+            .map(|[i, j]| !removed.contains(&[self.shapes[*i].body, self.shapes[*j].body]))
+            .collect();
+        let mut k = 0;
+        self.self_pairs.retain(|_| {
+            k += 1;
+            keep[k - 1]
+        });
+        self.self_caches = caches(self.self_pairs.len());
+        removed
+    }
+
+    /// Poses every robot shape and its bounding sphere from `data.x_world_body`.
+    fn pose_shapes(&mut self, data: &Data) {
+        for (k, shape) in self.shapes.iter().enumerate() {
+            self.x_world_shape[k] = data.x_world_body[shape.body].compose(&shape.x_body_shape);
+            self.poses[k] = to_pose(&self.x_world_shape[k]);
+            self.spheres[k] = shape.shape.compute_bounding_sphere(&self.poses[k]);
+        }
+    }
+
     fn check_against_robot(&self, other: &SharedShape) -> Result<(), ContactError> {
         self.shapes.iter().try_for_each(|s| narrow::check_supported(&*s.shape, &**other))
     }
@@ -171,11 +216,7 @@ impl RobotDetector {
 impl ContactDetector for RobotDetector {
     fn detect(&mut self, _model: &Model, data: &Data, margin: f64, contacts: &mut Vec<Contact>) {
         let reach = margin as f32;
-        for (k, shape) in self.shapes.iter().enumerate() {
-            self.x_world_shape[k] = data.x_world_body[shape.body].compose(&shape.x_body_shape);
-            self.poses[k] = to_pose(&self.x_world_shape[k]);
-            self.spheres[k] = shape.shape.compute_bounding_sphere(&self.poses[k]);
-        }
+        self.pose_shapes(data);
         for (pose, free) in self.free_poses.iter_mut().zip(&self.free) {
             *pose = to_pose(&free.x_world_shape);
         }
