@@ -354,3 +354,15 @@ fn stops_and_sticking_are_solved_with_the_contacts() {
     assert!(balance.abs() < 1e-8 * largest_kinetic, "ledger off by {balance} J");
     assert!(state.qd.amax() < 1e-6, "at rest after 4 s: {:?}", state.qd.as_slice());
 }
+
+#[test]
+fn a_box_started_inside_the_ground_is_pushed_out() {
+    let model = box_robot(Vector3::new(0.0, 0.0, -G));
+    let mut sim = Simulator::new(model.clone(), Integrator::Rk4, 1e-3).unwrap();
+    let mut state = resting(&model, HALF[2] - 0.05);
+    let mut detector = BoxOnPlane { friction: 0.8, restitution: 0.0 };
+    run(&mut sim, &mut state, &mut detector, 2.0);
+    let depth = HALF[2] - state.q[2];
+    assert!(depth < sim.contact_settings().margin, "still {depth} m deep after 2 s");
+    assert!(state.energy.contact > 0.0, "lifting it out is booked: {} J", state.energy.contact);
+}

@@ -451,7 +451,9 @@ impl Simulator {
     /// beyond [`ContactSettings::slop`] is corrected by moving positions only. The
     /// contacts never leave the robot and the bodies it touches with more energy than
     /// they had at the step's start or after its smooth part, whichever is more: the
-    /// move of positions is scaled down until they do not.
+    /// move of positions is scaled down until they do not — except to push out of a
+    /// penetration deeper than [`ContactSettings::margin`], which no step's motion makes
+    /// (an initial state inside an obstacle).
     /// Refused for Dormand–Prince ([`SimError::ContactNeedsFixedStep`]).
     pub fn step_with_contacts(
         &mut self,
@@ -760,7 +762,10 @@ impl Simulator {
         moved.qd.copy_from(&state.qd);
         shift(model, &mut self.work.scratch.q, moved, &shift_by);
         let moved_energy = energy(data, moved);
-        if moved_energy <= available {
+        // Deeper than the margin, a penetration cannot come from one step's motion (an
+        // initial state inside an obstacle): it is pushed out even if that lifts it.
+        let deep = c.contacts.iter().any(|contact| contact.distance < -c.settings.margin);
+        if moved_energy <= available || deep {
             state.q.copy_from(&moved.q);
             state.qd.copy_from(&moved.qd);
         } else if unmoved < available {
