@@ -473,9 +473,22 @@ fn several_primitives_become_a_chain() {
     assert_eq!(names, ["shoulder/revolute1", "shoulder/revolute2", "shoulder/revolute3"]);
     // The intermediate bodies are massless by construction: no warning.
     assert!(robot.report.warnings.is_empty(), "{:?}", robot.report.warnings);
+}
+
+#[test]
+fn a_spherical_primitive_is_a_ball_joint_about_the_joint_point() {
     let spherical = arm().replace("<name>\"revolute\"</name>", "<name>\"spherical\"</name>");
     let robot = parse(&spherical).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(robot.model.nv(), 3);
+    let model = &robot.model;
+    assert_eq!((model.nq(), model.nv()), (4, 3));
+    assert_eq!(model.joints()[0].kind, lagrange::JointKind::Spherical);
+    // The export pose is the identity quaternion; the arm's centre of mass (100 mm along
+    // x) swings about the joint point under gravity like a spherical pendulum: at rest
+    // the gravity torque is m g × 0.1 m about the horizontal axis.
+    let q = lagrange::configuration::neutral(model);
+    let mut data = lagrange::Data::new(model);
+    let phi = lagrange::gravity_vector(model, &mut data, &q);
+    assert!((phi.norm() - 9.81 * 0.1).abs() < 1e-12, "{phi:?}");
 }
 
 #[test]

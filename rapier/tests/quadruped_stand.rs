@@ -56,14 +56,20 @@ fn the_quadruped_stands_on_its_feet_at_the_height_its_kinematics_gives() {
     let shapes = robot.detector().shapes();
     let mut poses = Vec::new();
     lagrange_rapier::collision::world_poses(shapes, &data.x_world_body, &mut poses);
-    let lowest =
-        shapes.iter().zip(&poses).map(|(s, pose)| f64::from(s.shape.compute_aabb(pose).mins.z)).fold(f64::INFINITY, f64::min);
+    let lowest = shapes
+        .iter()
+        .zip(&poses)
+        .map(|(s, pose)| f64::from(s.shape.compute_aabb(pose).mins.z))
+        .fold(f64::INFINITY, f64::min);
     let tilt = {
         let r = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5]));
         (r * Vector3::z()).angle(&Vector3::z()).to_degrees()
     };
     let speed = robot.state().qd.amax();
-    eprintln!("Solo-12 after 2 s: base z {:.4} m, lowest foot point {lowest:.2e} m, tilt {tilt:.3}°, |q̇| {speed:.1e}", q[2]);
+    eprintln!(
+        "Solo-12 after 2 s: base z {:.4} m, lowest foot point {lowest:.2e} m, tilt {tilt:.3}°, |q̇| {speed:.1e}",
+        q[2]
+    );
     assert!(lowest.abs() < 2e-3, "the feet are {lowest} m off the ground");
     assert!(tilt < 1.0, "the base tilts {tilt}°");
     assert!(q[2] > 0.15, "it stands (base at {} m)", q[2]);

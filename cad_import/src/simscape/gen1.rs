@@ -17,8 +17,9 @@
 //! A body or joint name given twice, once or more inside a subsystem, is qualified
 //! there as `{subsystem}/{name}`.
 //!
-//! Primitives: `weld`, `revolute`, `prismatic` (axis in WORLD), `spherical` (three
-//! revolutes about the world x, y, z axes). A joint with several moving primitives
+//! Primitives: `weld`, `revolute`, `prismatic` (axis in WORLD), `spherical` (a
+//! [`lagrange::JointKind::Spherical`] ball joint, a unit quaternion: no gimbal lock).
+//! A joint with several moving primitives
 //! becomes a chain of joints `{joint}/{primitive}{i}` through massless bodies
 //! `{joint}/{i}`, base to follower. Any other primitive is an error. The joint frame
 //! is the follower's connection frame. First-generation joints have no limits:

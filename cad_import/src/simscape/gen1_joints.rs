@@ -17,7 +17,7 @@ use crate::urdf::xml::{Site, children};
 struct Primitive {
     /// What it is, and its name in chained joint names.
     kind: JointKind,
-    /// `revolute`, `prismatic` (`spherical` gives three `revolute`s).
+    /// `revolute`, `prismatic` or `spherical`.
     word: &'static str,
     /// Unit axis in world coordinates.
     axis_world: Unit<Vector3<f64>>,
@@ -122,10 +122,10 @@ fn primitives(d: &Doc, node: Node) -> Result<Vec<Primitive>, ImportError> {
         "weld" => Ok(Vec::new()),
         "revolute" => one(JointKind::Revolute, "revolute"),
         "prismatic" => one(JointKind::Prismatic, "prismatic"),
-        "spherical" => Ok([Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis()]
-            .into_iter()
-            .map(|axis_world| Primitive { kind: JointKind::Revolute, word: "revolute", axis_world, site: site.clone() })
-            .collect()),
+        // A ball joint: no axis (the file's, if any, is not read).
+        "spherical" => {
+            Ok(vec![Primitive { kind: JointKind::Spherical, word: "spherical", axis_world: Vector3::z_axis(), site }])
+        }
         other => Err(ImportError::Unsupported {
             location: site.location,
             element: site.element,

@@ -400,6 +400,7 @@ fn joint(pair: &Pair, graph: &mut Graph) -> Joint {
             vector(&x_world_joint.translation)
         )),
         JointKind::Prismatic => Some(format!("a prismatic joint along {}", vector(&axis_world))),
+        JointKind::Spherical => Some(format!("a spherical joint about {} m", vector(&x_world_joint.translation))),
         JointKind::Unsupported { .. } => None,
     };
     if let Some(what) = inferred {

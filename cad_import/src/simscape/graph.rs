@@ -39,7 +39,7 @@ pub(crate) struct Body {
     /// A ground: fixed in the world (massless, no geometry).
     pub(crate) is_ground: bool,
     /// A massless body a reader inserted between the primitives of one joint
-    /// (a universal or spherical joint as a chain of revolutes): it is not warned
+    /// (a universal joint as a chain of revolutes): it is not warned
     /// about being massless.
     pub(crate) is_synthetic: bool,
     /// Pose of the body frame in the world at the export pose (`x_world_body`).
@@ -137,6 +137,8 @@ pub(crate) enum JointKind {
     Revolute,
     /// Translation along the axis.
     Prismatic,
+    /// Rotation about the joint point in every direction (a ball joint).
+    Spherical,
     /// No motion.
     Weld,
     /// A joint the reader could not map to the kinds above: the tree cuts it with

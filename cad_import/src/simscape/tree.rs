@@ -261,7 +261,7 @@ fn link_placements(graph: &Graph, tree: &Tree) -> Vec<Transform> {
     for edge in &tree.edges {
         let EdgeJoint::Graph { index, .. } = edge.joint else { continue };
         let (Some(joint), Some(x)) = (graph.joints.get(index), x_world_link.get_mut(edge.child)) else { continue };
-        if joint.kind == JointKind::Revolute {
+        if matches!(joint.kind, JointKind::Revolute | JointKind::Spherical) {
             x.translation = joint.x_world_joint.translation;
         }
     }
@@ -292,6 +292,16 @@ fn joint_spec(graph: &Graph, edge: &Edge, x_world_link: &[Transform], warnings: 
         JointKind::Revolute if joint.limits.is_none() => ModelJointKind::Continuous,
         JointKind::Revolute => ModelJointKind::Revolute,
         JointKind::Prismatic => ModelJointKind::Prismatic,
+        JointKind::Spherical => {
+            return JointSpec::new(
+                &joint.name,
+                JointType::Moving(ModelJointKind::Spherical),
+                parent,
+                child,
+                x_parent_joint,
+                axis,
+            );
+        }
         JointKind::Weld | JointKind::Unsupported { .. } => {
             return JointSpec::new(&joint.name, JointType::Fixed, parent, child, x_parent_joint, axis);
         }
