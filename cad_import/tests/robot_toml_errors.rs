@@ -48,7 +48,7 @@ fn unknown_keys_name_the_table_and_what_it_may_hold() {
         ),
         (
             "name = \"r\"\nfoo = 1\n".into(),
-            "2:1: the top-level table: unknown key `foo`; expected one of `name`, `source`, `gravity`, `dh_convention`, `dh`, `actuators`, `poses`, `initial`, `collision`",
+            "2:1: the top-level table: unknown key `foo`; expected one of `name`, `source`, `gravity`, `floating_base`, `dh_convention`, `dh`, `actuators`, `poses`, `initial`, `collision`",
         ),
         (
             with("[actuators.j.dc_motor]\nresistance = 1\ntorque_constant = 1\nback_emf = 1\nbogus = 3\n"),
