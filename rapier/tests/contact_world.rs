@@ -140,3 +140,44 @@ fn a_rapier_box_rests_on_the_world_s_ground() {
     assert!((z - (-1.0 + 0.05)).abs() < 2e-4, "box at z = {z}");
     assert!(v.norm() < 1e-3 && w.norm() < 1e-3, "box still moves: {v}, {w}");
 }
+
+#[test]
+fn a_free_robot_and_a_rapier_box_conserve_momentum_through_their_contact_in_zero_gravity() {
+    // A 1.5 kg floating ball (r = 0.1 m) thrown at a 0.2 m rapier box of 1 kg,
+    // off-centre so both spin. rapier's bodies are f32: momentum to 1e-6 relative.
+    let urdf = r#"<robot name="ball"><link name="body">
+      <inertial><mass value="1.5"/><inertia ixx="0.006" ixy="0" ixz="0" iyy="0.006" iyz="0" izz="0.006"/></inertial>
+      <collision><geometry><sphere radius="0.1"/></geometry></collision></link></robot>"#;
+    let description = load_urdf("ball", urdf).with_floating_base().expect("floats");
+    let model = description.model().with_gravity(Vector3::zeros());
+    let mut world = World::new(DT, Vector3::zeros()).expect("world");
+    let box_at = Transform::from_translation(Vector3::new(0.5, 0.06, 0.0));
+    let body = world.add_body(FreeBody::cuboid(Vector3::new(0.2, 0.2, 0.2), 125.0, box_at)).expect("box");
+    let detector =
+        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
+    let simulator = Simulator::new(model.clone(), Integrator::Rk4, DT).expect("simulator");
+    let mut q = lagrange::configuration::neutral(&model);
+    q[0] = 0.0;
+    let mut qd = DVector::zeros(6);
+    qd[0] = 1.0;
+    world.add_robot(simulator, SimState::new(q, qd), detector).expect("robot");
+    let momentum = |world: &World| {
+        let robot = &world.robots()[0];
+        let mut data = lagrange::Data::new(&model);
+        let h = lagrange::centroidal_momentum(&model, &mut data, &robot.state().q, &robot.state().qd);
+        let (v, _) = world.body_velocity(body).expect("box velocity");
+        h.linear + v * world.body_mass(body).expect("box mass")
+    };
+    let p0 = momentum(&world);
+    let mut touched = false;
+    for _ in 0..600 {
+        world.step().expect("steps");
+        touched |= !world.robots()[0].contacts().is_empty();
+    }
+    let p = momentum(&world);
+    let error = (p - p0).norm() / p0.norm();
+    eprintln!("ball against rapier box: momentum off by {error:.1e} (relative)");
+    assert!(touched, "they collided");
+    assert!(world.body_velocity(body).expect("velocity").0.x > 0.1, "the box was pushed");
+    assert!(error < 1e-6, "momentum changed by {error}");
+}
