@@ -6,6 +6,7 @@ use bevy::prelude::*;
 use bevy::window::WindowResolution;
 
 use crate::args::HarnessArgs;
+use crate::bodies::BodyVisualsPlugin;
 use crate::camera::{OrbitCamera, OrbitCameraPlugin};
 use crate::drive::DrivePlugin;
 use crate::harness::HarnessPlugin;
@@ -46,6 +47,7 @@ pub fn demo_app(setup: &DemoSetup, args: &HarnessArgs) -> App {
                 OrbitCameraPlugin,
                 PanelPlugin { visible: !args.no_panel },
                 DrivePlugin,
+                BodyVisualsPlugin,
                 StagePlugin { ground_size: setup.ground_size },
             ))
             .insert_resource(PanelText { title: setup.title.clone(), ..default() })

@@ -12,17 +12,21 @@
 //! | [`panel`] | the on-screen panel: sim time, real-time factor, joints, torques, currents |
 //! | [`drive`] | driving joints from the keyboard |
 //! | [`scene`] | ground and lights |
+//! | [`solo`] | the bundled Solo-12 with a floating base, crouched |
 //! | [`autopilot`] | a demo's motion script (commands as functions of time) |
+//! | [`bodies`] | meshes for the world's bodies |
 //! | [`labels`] | names floating over robots |
 //! | [`trail`] | the path of a robot's last link |
 
 pub mod app;
 pub mod args;
 pub mod autopilot;
+pub mod bodies;
 pub mod camera;
 pub mod drive;
 pub mod harness;
 pub mod labels;
 pub mod panel;
 pub mod scene;
+pub mod solo;
 pub mod trail;

@@ -10,6 +10,16 @@ pub(crate) fn to_bevy(x: &lagrange::Transform) -> Transform {
     Transform { translation: vec3(&x.translation), rotation: DQuat::from_mat3(&m).as_quat(), scale: Vec3::ONE }
 }
 
+/// A Bevy transform (its scale ignored) as the pose `x_a_b` of the frame it places.
+pub(crate) fn from_bevy(t: &Transform) -> lagrange::Transform {
+    let m = DMat3::from_quat(t.rotation.as_dquat());
+    let translation = t.translation.as_dvec3();
+    lagrange::Transform::new(
+        nalgebra::Matrix3::from_column_slice(&m.to_cols_array()),
+        Vector3::new(translation.x, translation.y, translation.z),
+    )
+}
+
 /// A model vector as a Bevy vector.
 pub(crate) fn vec3(v: &Vector3<f64>) -> Vec3 {
     DVec3::new(v.x, v.y, v.z).as_vec3()
@@ -38,5 +48,7 @@ mod tests {
         let p = Vector3::new(0.5, -0.25, 2.0);
         let expected = vec3(&x.transform_point(&p));
         assert!((t.transform_point(vec3(&p)) - expected).length() < 1e-5);
+        let back = from_bevy(&t);
+        assert!((back.rotation - x.rotation).norm() < 1e-6 && (back.translation - x.translation).norm() < 1e-6);
     }
 }

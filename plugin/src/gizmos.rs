@@ -1,4 +1,4 @@
-//! Debug drawing: link frames, centres of mass, joint axes and joint torques.
+//! Debug drawing: link frames, centres of mass, joint axes, joint torques and contacts.
 
 use bevy::color::Color;
 use bevy::ecs::resource::Resource;
@@ -8,7 +8,7 @@ use bevy::math::{Isometry3d, Vec3};
 use bevy::transform::components::GlobalTransform;
 
 use crate::convert::vec3;
-use crate::{Actuators, RobotLink, RobotSimulation};
+use crate::{Actuators, RobotContacts, RobotLink, RobotRoot, RobotSimulation};
 
 /// Which gizmos the plugin draws for every robot (all off by default). Needs Bevy's
 /// gizmo plugin (part of `DefaultPlugins`); drawn in `PostUpdate` after transform
@@ -26,6 +26,9 @@ pub struct LagrangeGizmos {
     /// axis: green positive, red negative, 0.25 m at the joint's effort limit (or at
     /// the robot's largest torque when the joint has none).
     pub torques: bool,
+    /// Each contact of the last step ([`RobotContacts`]): a 1 cm cyan ball at its point
+    /// and an arrow of its force on the robot, 1 cm per N.
+    pub contacts: bool,
 }
 
 /// \[m\] length of a frame's axes.
@@ -36,6 +39,34 @@ const COM: f32 = 0.02;
 const AXIS: f32 = 0.15;
 /// \[m\] length of a torque arrow at the reference torque.
 const TORQUE: f32 = 0.25;
+
+/// \[m\] radius of a contact ball.
+const CONTACT: f32 = 0.01;
+/// \[m/N\] length of a contact force's arrow per newton.
+const CONTACT_FORCE: f32 = 0.01;
+
+/// Draws each robot's contacts, in the model's frame shown by its root, when
+/// [`LagrangeGizmos::contacts`] is on.
+pub(crate) fn draw_contacts(
+    settings: Res<LagrangeGizmos>,
+    mut gizmos: Gizmos,
+    roots: Query<(&RobotRoot, &GlobalTransform)>,
+    robots: Query<&RobotContacts>,
+) {
+    if !settings.contacts {
+        return;
+    }
+    let color = Color::srgb(0.1, 0.9, 0.95);
+    for (root, global) in &roots {
+        let Ok(contacts) = robots.get(root.robot) else { continue };
+        for contact in &contacts.0 {
+            let point = global.transform_point(vec3(&contact.point));
+            let tip = global.transform_point(vec3(&contact.point) + CONTACT_FORCE * vec3(&contact.force));
+            gizmos.sphere(Isometry3d::from_translation(point), CONTACT, color);
+            gizmos.arrow(point, tip, color);
+        }
+    }
+}
 
 /// Draws what [`LagrangeGizmos`] asks for.
 pub(crate) fn draw_gizmos(

@@ -63,10 +63,14 @@
 #![warn(missing_docs)]
 
 mod asset;
+mod bodies;
+mod collider;
 mod components;
+mod contacts;
 mod convert;
 #[cfg(feature = "render")]
 mod gizmos;
+mod ground;
 mod guard;
 mod loader;
 #[cfg(feature = "render")]
@@ -80,15 +84,21 @@ mod spawn;
 mod step;
 #[cfg(feature = "render")]
 mod visuals;
+mod world;
 mod writeback;
 
 pub use asset::RobotAsset;
+pub use bodies::{BodyMass, DynamicBody, StaticBody};
+pub use collider::Collider;
 pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, RobotLink, RobotRoot};
+pub use contacts::{RobotContact, RobotContacts, Touching};
 #[cfg(feature = "render")]
 pub use gizmos::LagrangeGizmos;
+pub use ground::Ground;
 pub use guard::RobotDiverged;
 pub use loader::{RobotAssetLoader, RobotLoadError};
 pub use plugin::{LagrangePlugin, LagrangeSettings};
 pub use sets::LagrangeSystems;
 pub use simulation::RobotSimulation;
 pub use spawn::RobotSpawnFailed;
+pub use world::{LagrangeWorld, WORLD_GRAVITY};

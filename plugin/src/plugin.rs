@@ -11,8 +11,10 @@ use lagrange::simulate::Integrator;
 use crate::guard::report_failures;
 use crate::spawn::{despawn_changed, resolve_builtins, spawn_robots};
 use crate::step::{apply_inputs, step_robots};
+use crate::contacts::write_contacts;
+use crate::world::{sync_world, write_body_transforms};
 use crate::writeback::{write_joint_states, write_link_transforms};
-use crate::{LagrangeSystems, RobotAsset, RobotAssetLoader, RobotDiverged, RobotSpawnFailed};
+use crate::{Ground, LagrangeSystems, LagrangeWorld, RobotAsset, RobotAssetLoader, RobotDiverged, RobotSpawnFailed};
 
 /// Simulates robots with Lagrange in a Bevy app.
 ///
@@ -42,6 +44,7 @@ pub struct LagrangePlugin {
     schedule: Interned<dyn ScheduleLabel>,
     substeps: u32,
     integrator: Integrator,
+    ground: Option<Ground>,
 }
 
 /// The simulation settings of every robot, from [`LagrangePlugin`]; change them at run
@@ -65,7 +68,7 @@ impl LagrangePlugin {
     /// well over a hundred robots fit on one core, and the motion is fourth-order
     /// accurate, as the `lagrange` tool's default).
     pub fn new() -> Self {
-        Self { schedule: FixedUpdate.intern(), substeps: 1, integrator: Integrator::Rk4 }
+        Self { schedule: FixedUpdate.intern(), substeps: 1, integrator: Integrator::Rk4, ground: None }
     }
 
     /// Runs the systems in `label` instead of [`FixedUpdate`] (for example
@@ -78,6 +81,13 @@ impl LagrangePlugin {
     /// `n` core steps per fixed step (0 counts as 1).
     pub fn with_substeps(mut self, n: u32) -> Self {
         self.substeps = n.max(1);
+        self
+    }
+
+    /// A [`Ground`] plane at `height` \[m\] (Bevy's y) with the default surface: robots
+    /// and bodies then live in a [`LagrangeWorld`] and stand on it.
+    pub fn with_ground(mut self, height: f64) -> Self {
+        self.ground = Some(Ground::at(height));
         self
     }
 
@@ -94,11 +104,15 @@ impl Plugin for LagrangePlugin {
             panic!("LagrangePlugin needs Bevy's AssetPlugin: add AssetPlugin (or DefaultPlugins) before it");
         };
         let root = FileAssetReader::get_base_path().join(assets);
+        if let Some(ground) = self.ground {
+            app.insert_resource(ground);
+        }
         app.init_asset::<RobotAsset>()
             .register_asset_loader(RobotAssetLoader { root })
             .add_message::<RobotDiverged>()
             .add_message::<RobotSpawnFailed>()
             .insert_resource(LagrangeSettings { substeps: self.substeps, integrator: self.integrator })
+            .init_resource::<LagrangeWorld>()
             .configure_sets(
                 self.schedule,
                 (LagrangeSystems::Prepare, LagrangeSystems::Step, LagrangeSystems::Writeback).chain(),
@@ -107,9 +121,11 @@ impl Plugin for LagrangePlugin {
             .add_systems(
                 self.schedule,
                 (
-                    (resolve_builtins, spawn_robots, apply_inputs).chain().in_set(LagrangeSystems::Prepare),
+                    (resolve_builtins, spawn_robots, sync_world, apply_inputs).chain().in_set(LagrangeSystems::Prepare),
                     (step_robots, report_failures).chain().in_set(LagrangeSystems::Step),
-                    (write_joint_states, write_link_transforms).chain().in_set(LagrangeSystems::Writeback),
+                    (write_joint_states, write_link_transforms, write_body_transforms, write_contacts)
+                        .chain()
+                        .in_set(LagrangeSystems::Writeback),
                 ),
             );
         #[cfg(feature = "render")]
@@ -121,7 +137,7 @@ impl Plugin for LagrangePlugin {
 
             app.init_resource::<crate::visuals::VisualCache>().init_resource::<crate::LagrangeGizmos>().add_systems(
                 PostUpdate,
-                crate::gizmos::draw_gizmos
+                (crate::gizmos::draw_gizmos, crate::gizmos::draw_contacts)
                     .after(TransformSystems::Propagate)
                     .run_if(resource_exists::<GizmoConfigStore>),
             );

@@ -2,8 +2,12 @@
 
 use bevy::asset::AssetId;
 use bevy::ecs::component::Component;
+use bevy::log::warn;
+use lagrange::contact::ContactImpulse;
 use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimState, Simulator};
 use lagrange::{Data, Force, Model, Transform};
+use lagrange_rapier::contact::RobotDetector;
+use lagrange_rapier::world::World;
 
 use crate::RobotAsset;
 
@@ -31,6 +35,14 @@ pub struct RobotSimulation {
     wrenches: Vec<(usize, Force)>,
     failure: Option<Failure>,
     steps: u64,
+    /// The robot's collision shapes and contact detection, for stepping in a world
+    /// (`None` when its shapes could not be built).
+    detector: Option<RobotDetector>,
+    /// The generation of the world the detector was given (see
+    /// [`crate::LagrangeWorld`]), if any.
+    attached: Option<u64>,
+    /// Whether the last step was taken in a world (with contacts).
+    in_world: bool,
 }
 
 /// Why a robot stopped, and whether that has been reported.
@@ -41,13 +53,14 @@ struct Failure {
 
 impl RobotSimulation {
     /// A simulator for `model` (of asset `asset`) at `state`, stepping `dt` \[s\] with
-    /// `integrator`.
+    /// `integrator`, and `detector` to find its contacts in a world.
     pub(crate) fn new(
         asset: AssetId<RobotAsset>,
         model: Model,
         integrator: Integrator,
         dt: f64,
         state: SimState,
+        detector: Option<RobotDetector>,
     ) -> Result<Self, SimError> {
         let data = Data::new(&model);
         let simulator = Simulator::new(model, integrator, dt)?;
@@ -61,6 +74,9 @@ impl RobotSimulation {
             wrenches: Vec::new(),
             failure: None,
             steps: 0,
+            detector,
+            attached: None,
+            in_world: false,
         };
         sim.update_kinematics();
         Ok(sim)
@@ -96,6 +112,12 @@ impl RobotSimulation {
     /// The error that stopped the robot, if it diverged.
     pub fn diverged(&self) -> Option<&SimError> {
         self.failure.as_ref().map(|f| &f.error)
+    }
+
+    /// The contacts of the last core step, with their impulses \[N s\] and mean forces
+    /// \[N\] on the robot, world frame; empty when it was not taken in a world.
+    pub fn contacts(&self) -> &[ContactImpulse] {
+        if self.in_world { self.simulator.contacts() } else { &[] }
     }
 
     /// Pose of body `body` in the model's frame (`x_world_body`, \[m\]) at the current
@@ -152,24 +174,82 @@ impl RobotSimulation {
         }
     }
 
-    /// One fixed step: `substeps` core steps of `dt` \[s\] with `integrator`, rebuilding the
-    /// simulator first when either changed. Does nothing for a stopped robot; a failed
-    /// step restores the state before it and stops the robot.
+    /// One fixed step alone (no contacts): `substeps` core steps of `dt` \[s\] with
+    /// `integrator`, rebuilding the simulator first when either changed. Does nothing for
+    /// a stopped robot; a failed step restores the state before it and stops the robot.
     pub(crate) fn advance(&mut self, integrator: Integrator, dt: f64, substeps: u32) {
-        if self.failure.is_some() {
+        if !self.begin_step(integrator, dt) {
             return;
+        }
+        self.in_world = false;
+        for _ in 0..substeps {
+            let result = self.simulator.step(&mut self.state);
+            if !self.record(result) {
+                return;
+            }
+        }
+        self.end_step();
+    }
+
+    /// Starts a fixed step of core steps of `dt` \[s\] with `integrator` (rebuilding
+    /// the simulator when either changed): whether the robot steps (it is not stopped).
+    pub(crate) fn begin_step(&mut self, integrator: Integrator, dt: f64) -> bool {
+        if self.failure.is_some() {
+            return false;
         }
         if let Err(error) = self.configure(integrator, dt) {
             self.failure = Some(Failure { error, reported: false });
-            return;
+            return false;
         }
         copy_state(&mut self.previous, &self.state);
-        for _ in 0..substeps {
-            if let Err(error) = self.simulator.step(&mut self.state) {
-                self.failure = Some(Failure { error, reported: false });
-                copy_state(&mut self.state, &self.previous);
-                return;
+        true
+    }
+
+    /// Gives the detector the world of generation `generation`, unless it has it.
+    pub(crate) fn join(&mut self, world: &World, generation: u64) {
+        if self.attached == Some(generation) {
+            return;
+        }
+        self.attached = Some(generation);
+        let Some(detector) = &mut self.detector else { return };
+        detector.clear_world();
+        if let Err(e) = world.attach(detector) {
+            warn!("robot `{}`: its collision shapes cannot meet the world's ({e}); it touches nothing", self.model().name());
+            self.detector = None;
+        }
+    }
+
+    /// One core step with contacts in `world`, between its `begin_step` and `end_step`
+    /// (after [`Self::join`]); a robot without collision shapes steps without. Does
+    /// nothing for a stopped robot.
+    pub(crate) fn substep_in(&mut self, world: &mut World) {
+        if self.failure.is_some() {
+            return;
+        }
+        self.in_world = true;
+        let result = match &mut self.detector {
+            Some(detector) => {
+                world.place_free_shapes(detector);
+                self.simulator.step_with_contacts(&mut self.state, detector, world.external_bodies_mut())
             }
+            None => self.simulator.step(&mut self.state),
+        };
+        self.record(result);
+    }
+
+    /// Whether a core step succeeded; a failed one restores the state before the fixed
+    /// step and stops the robot.
+    fn record(&mut self, result: Result<(), SimError>) -> bool {
+        let Err(error) = result else { return true };
+        self.failure = Some(Failure { error, reported: false });
+        copy_state(&mut self.state, &self.previous);
+        false
+    }
+
+    /// Ends a fixed step begun by [`Self::begin_step`] (unless the robot stopped in it).
+    pub(crate) fn end_step(&mut self) {
+        if self.failure.is_some() {
+            return;
         }
         self.steps += 1;
         // Here rather than in Writeback: the state is still in the cache.

@@ -11,18 +11,20 @@ use bevy::ecs::message::{Message, MessageReader, MessageWriter};
 use bevy::ecs::name::Name;
 use bevy::ecs::query::Without;
 use bevy::ecs::system::{Commands, Local, Query, Res, ResMut};
-use bevy::log::error;
+use bevy::log::{error, info, warn};
 use bevy::time::{Fixed, Time};
 use bevy::transform::components::Transform;
 use lagrange::simulate::SimState;
+use lagrange_rapier::collision::MeshMode;
+use lagrange_rapier::contact::RobotDetector;
 use nalgebra::DVector;
 
 use crate::convert::{to_bevy, up_rotation};
 #[cfg(feature = "render")]
 use crate::visuals::{VisualAssets, VisualCache};
 use crate::{
-    Actuators, BuiltinRobot, JointCommand, JointState, LagrangeSettings, Robot, RobotAsset, RobotLink, RobotRoot,
-    RobotSimulation,
+    Actuators, BuiltinRobot, JointCommand, JointState, LagrangeSettings, Robot, RobotAsset, RobotContacts, RobotLink,
+    RobotRoot, RobotSimulation,
 };
 
 /// On a robot entity that cannot be spawned (unknown built-in, failed load, a step
@@ -121,7 +123,9 @@ pub(crate) fn spawn_robots(
             }
             _ => SimState::new(asset.description.initial_q.clone(), asset.description.initial_qd.clone()),
         };
-        let sim = match RobotSimulation::new(handle.id(), asset.model().clone(), settings.integrator, dt, state) {
+        let detector = detector(asset, &state.q);
+        let model = asset.model().clone();
+        let sim = match RobotSimulation::new(handle.id(), model, settings.integrator, dt, state, detector) {
             Ok(sim) => sim,
             Err(e) => {
                 let message = format!("robot `{}` ({entity}): cannot be simulated: {e}", asset.name());
@@ -157,8 +161,34 @@ pub(crate) fn spawn_robots(
         }
         let joints = JointState { q: sim.state().q.as_slice().to_vec(), qd: sim.state().qd.as_slice().to_vec() };
         let actuators = Actuators { torque: vec![0.0; nv], current: sim.state().current.as_slice().to_vec() };
-        commands.entity(entity).insert((sim, joints, actuators)).insert_if_new(JointCommand::default());
+        let contacts = RobotContacts::default();
+        commands.entity(entity).insert((sim, joints, actuators, contacts)).insert_if_new(JointCommand::default());
     }
+}
+
+/// The contact detector of `asset`'s collision shapes (meshes as convex hulls), with
+/// the body pairs that overlap at `q` not tested (CAD hulls of neighbouring links
+/// overlap by design), or `None` (logged) when its shapes cannot be built.
+fn detector(asset: &RobotAsset, q: &DVector<f64>) -> Option<RobotDetector> {
+    let description = &asset.description;
+    let mut detector = match RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull)
+    {
+        Ok(detector) => detector,
+        Err(e) => {
+            warn!("robot `{}`: its collision shapes cannot be built ({e}); it touches nothing", asset.name());
+            return None;
+        }
+    };
+    let model = asset.model();
+    for [a, b] in detector.disable_pairs_touching_at(model, q) {
+        info!(
+            "robot `{}`: links `{}` and `{}` overlap at the initial state; their pair is not tested for self-collision",
+            asset.name(),
+            model.body_name(a),
+            model.body_name(b)
+        );
+    }
+    Some(detector)
 }
 
 /// Takes apart robots whose asset changed (hot reload) or whose [`Robot`] handle was
@@ -190,7 +220,7 @@ pub(crate) fn despawn_changed(
             commands.entity(entity).remove::<SpawnFailed>();
         }
         if sim.is_some_and(|s| s.asset() != id || changed.contains(&id)) {
-            commands.entity(entity).remove::<(RobotSimulation, JointState, JointCommand, Actuators)>();
+            commands.entity(entity).remove::<(RobotSimulation, JointState, JointCommand, Actuators, RobotContacts)>();
             for (root, _) in roots.iter().filter(|(_, r)| r.robot == entity) {
                 commands.entity(root).despawn();
             }

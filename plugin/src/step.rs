@@ -2,11 +2,11 @@
 
 use bevy::ecs::change_detection::{DetectChanges, Ref};
 use bevy::ecs::entity::Entity;
-use bevy::ecs::system::{Query, Res};
+use bevy::ecs::system::{Query, Res, ResMut};
 use bevy::log::warn;
 use bevy::time::{Fixed, Time};
 
-use crate::{JointCommand, JointState, LagrangeSettings, RobotSimulation};
+use crate::{JointCommand, JointState, LagrangeSettings, LagrangeWorld, RobotSimulation};
 
 /// Applies each changed [`JointCommand`] and teleports each robot whose
 /// [`JointState`] was written with other values than its simulated state.
@@ -34,15 +34,35 @@ pub(crate) fn apply_inputs(mut robots: Query<(Entity, &mut RobotSimulation, Ref<
     }
 }
 
-/// Advances every robot by one fixed step, in parallel: `substeps` core steps of
-/// `Time<Fixed>::timestep() / substeps`.
+/// Advances every robot by one fixed step: `substeps` core steps of
+/// `Time<Fixed>::timestep() / substeps`. Alone (no [`LagrangeWorld`]), in parallel;
+/// in a world, every robot in turn at each core step, with its contacts, then the
+/// world's bodies.
 pub(crate) fn step_robots(
     settings: Res<LagrangeSettings>,
     time: Res<Time<Fixed>>,
+    mut physics: ResMut<LagrangeWorld>,
     mut robots: Query<&mut RobotSimulation>,
 ) {
     let substeps = settings.substeps.max(1);
     let dt = time.timestep().as_secs_f64() / f64::from(substeps);
     let integrator = settings.integrator;
-    robots.par_iter_mut().for_each(|mut sim| sim.advance(integrator, dt, substeps));
+    let Some((world, generation)) = physics.world_mut() else {
+        robots.par_iter_mut().for_each(|mut sim| sim.advance(integrator, dt, substeps));
+        return;
+    };
+    for mut sim in &mut robots {
+        sim.join(world, generation);
+        sim.begin_step(integrator, dt);
+    }
+    for _ in 0..substeps {
+        world.begin_step();
+        for mut sim in &mut robots {
+            sim.substep_in(world);
+        }
+        world.end_step();
+    }
+    for mut sim in &mut robots {
+        sim.end_step();
+    }
 }

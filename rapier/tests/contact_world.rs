@@ -140,3 +140,41 @@ fn a_rapier_box_rests_on_the_world_s_ground() {
     assert!((z - (-1.0 + 0.05)).abs() < 2e-4, "box at z = {z}");
     assert!(v.norm() < 1e-3 && w.norm() < 1e-3, "box still moves: {v}, {w}");
 }
+
+#[test]
+fn a_robot_stepped_outside_the_world_moves_as_one_inside_it() {
+    // The turntable of the test above, with a box on its plate: once as the world's own
+    // robot, once stepped by the caller between `begin_step` and `end_step`.
+    let urdf = r#"<robot name="turntable">
+      <link name="base"/>
+      <link name="plate">
+        <inertial><mass value="5"/><inertia ixx="0.42" ixy="0" ixz="0" iyy="0.42" iyz="0" izz="0.83"/></inertial>
+        <collision><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
+      <joint name="spin" type="continuous"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
+    </robot>"#;
+    let description = load_urdf("turntable", urdf);
+    let drop = Transform::from_translation(Vector3::new(0.3, -0.05, 0.7));
+    let body = FreeBody::at_rest(SharedShape::cuboid(0.1, 0.1, 0.1), 500.0, drop);
+    let mut inside = world_with(&description, &[0.0]);
+    inside.add_body(body.clone()).expect("box");
+    let mut outside = World::new(DT, description.model().gravity()).expect("world");
+    outside.add_body(body).expect("box");
+    let mut detector =
+        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).expect("shapes");
+    outside.attach(&mut detector).expect("attached");
+    let mut simulator = Simulator::new(description.model().clone(), Integrator::SemiImplicitEuler, DT).expect("sim");
+    let mut state = SimState::new(DVector::from_column_slice(&[0.0]), DVector::zeros(1));
+    let mut touched = false;
+    for _ in 0..500 {
+        inside.step().expect("steps");
+        outside.begin_step();
+        outside.place_free_shapes(&mut detector);
+        simulator.step_with_contacts(&mut state, &mut detector, outside.external_bodies_mut()).expect("steps");
+        outside.end_step();
+        touched |= !simulator.contacts().is_empty();
+    }
+    assert!(touched, "the box reached the plate");
+    assert_eq!(inside.body_pose(0), outside.body_pose(0));
+    assert_eq!(inside.robots()[0].state().qd, state.qd);
+    assert_eq!(inside.time(), outside.time());
+}

@@ -5,3 +5,4 @@ mod commands;
 mod common;
 mod matches_core;
 mod nan_guard;
+mod world;

@@ -153,6 +153,18 @@ impl RobotDetector {
         Ok(self.free.len() - 1)
     }
 
+    /// Removes the ground, the static shapes and the free shapes (the robot's own
+    /// shapes and tested pairs stay), so that a new world can be attached.
+    pub fn clear_world(&mut self) {
+        self.ground = None;
+        self.statics.clear();
+        self.static_poses.clear();
+        self.static_caches.clear();
+        self.free.clear();
+        self.free_poses.clear();
+        self.free_caches.clear();
+    }
+
     /// The free bodies' shapes.
     pub fn free_shapes(&self) -> &[FreeShape] {
         &self.free

@@ -47,6 +47,9 @@ struct BodyRecord {
     /// The velocities predicted to the end of the step: \[m/s\] of the centre of mass,
     /// \[rad/s\].
     predicted: (Vector3<f64>, Vector3<f64>),
+    /// Pose of the body's frame at the end of the step without contacts (where the
+    /// robots' detectors see it).
+    x_world_end: Transform,
 }
 
 impl World {
@@ -153,6 +156,7 @@ impl World {
             inertia,
             com: from_vector(properties.local_com),
             predicted: (Vector3::zeros(), Vector3::zeros()),
+            x_world_end: body.x_world_body,
         });
         self.external.push(ExternalBody {
             mass: from_real(properties.mass()),
@@ -182,6 +186,17 @@ impl World {
         if (gravity - self.gravity).norm() > 1e-12 * self.gravity.norm().max(1.0) {
             return Err(WorldError::GravityMismatch { robot, gravity: gravity.into(), world: self.gravity.into() });
         }
+        self.attach(&mut detector)?;
+        self.robots.push(WorldRobot { simulator, state, detector });
+        Ok(self.robots.len() - 1)
+    }
+
+    /// Gives `detector` the world's ground, static shapes and bodies (at their current
+    /// poses), as [`World::add_robot`] does for its robots: for a robot stepped outside
+    /// the world ([`World::begin_step`]). Call [`RobotDetector::clear_world`] first on a
+    /// detector that has seen a world. Errors: a shape the detector cannot pair with the
+    /// world's.
+    pub fn attach(&self, detector: &mut RobotDetector) -> Result<(), WorldError> {
         detector.set_ground(self.ground)?;
         for shape in &self.statics {
             detector.add_static(shape.clone())?;
@@ -195,14 +210,31 @@ impl World {
                 surface: body.surface,
             })?;
         }
-        self.robots.push(WorldRobot { simulator, state, detector });
-        Ok(self.robots.len() - 1)
+        Ok(())
     }
 
     /// Steps every robot with its contacts, then rapier ([module docs](super)).
     /// Errors: a robot's simulator refused the step (its state is left where the
     /// error found it; the bodies have not moved).
     pub fn step(&mut self) -> Result<(), WorldError> {
+        self.begin_step();
+        for robot in &mut self.robots {
+            place_free_shapes(&self.bodies, &mut robot.detector);
+            robot.simulator.step_with_contacts(&mut robot.state, &mut robot.detector, &mut self.external)?;
+        }
+        self.end_step();
+        Ok(())
+    }
+
+    /// The first part of [`World::step`] (step 1 of the [module docs](super)), for
+    /// robots stepped outside the world (a game engine's components): predicts each
+    /// body to the end of the step. Then, for each such robot, in turn:
+    /// [`World::place_free_shapes`] on its detector (given the world by
+    /// [`World::attach`]) and
+    /// [`Simulator::step_with_contacts`](lagrange::simulate::Simulator::step_with_contacts)
+    /// with [`World::external_bodies_mut`]; then [`World::end_step`]. The world's own
+    /// robots are stepped by [`World::step`] only.
+    pub fn begin_step(&mut self) {
         let dt = self.dt;
         for (k, body) in self.bodies.iter_mut().enumerate() {
             let rigid = &self.physics.bodies[body.handle];
@@ -214,7 +246,7 @@ impl World {
             // by v dt, turned by ω dt about it).
             let rotation = Rotation3::new(w * dt).into_inner() * x_world_body.rotation;
             let com = x_world_body.transform_point(&body.com) + v * dt;
-            let x_world_end = Transform::new(rotation, com - rotation * body.com);
+            body.x_world_end = Transform::new(rotation, com - rotation * body.com);
             self.external[k] = ExternalBody {
                 mass: body.mass,
                 inertia: rotation * body.inertia * rotation.transpose(),
@@ -222,15 +254,26 @@ impl World {
                 linear_velocity: v,
                 angular_velocity: w,
             };
-            for robot in &mut self.robots {
-                if let Some(shape) = robot.detector.free_shape_mut(k) {
-                    shape.x_world_shape = x_world_end;
-                }
-            }
         }
-        for robot in &mut self.robots {
-            robot.simulator.step_with_contacts(&mut robot.state, &mut robot.detector, &mut self.external)?;
-        }
+    }
+
+    /// Moves the free shapes of `detector` (given the world by [`World::attach`]) to
+    /// where the bodies are predicted at the end of the step ([`World::begin_step`]).
+    pub fn place_free_shapes(&self, detector: &mut RobotDetector) {
+        place_free_shapes(&self.bodies, detector);
+    }
+
+    /// The bodies as a robot's contact solve sees them, between [`World::begin_step`]
+    /// and [`World::end_step`]: the slice to give
+    /// [`Simulator::step_with_contacts`](lagrange::simulate::Simulator::step_with_contacts)
+    /// (body `k` at index `k`), whose velocities the robots' impulses change.
+    pub fn external_bodies_mut(&mut self) -> &mut [ExternalBody] {
+        &mut self.external
+    }
+
+    /// The last part of [`World::step`] (steps 3 and 4 of the [module docs](super)):
+    /// gives each body the velocity change the robots made, steps rapier and the clock.
+    pub fn end_step(&mut self) {
         for (body, external) in self.bodies.iter().zip(&self.external) {
             let change = (external.linear_velocity - body.predicted.0, external.angular_velocity - body.predicted.1);
             if change.0 == Vector3::zeros() && change.1 == Vector3::zeros() {
@@ -243,8 +286,7 @@ impl World {
             rigid.set_angvel(to_vector(&angvel), true);
         }
         self.physics.step();
-        self.time += dt;
-        Ok(())
+        self.time += self.dt;
     }
 
     /// \[s\] the world's step.
@@ -288,5 +330,14 @@ impl World {
     /// \[kg\] body `k`'s mass (parry's, from its shape and density).
     pub fn body_mass(&self, k: usize) -> Option<f64> {
         self.bodies.get(k).map(|b| b.mass)
+    }
+}
+
+/// Moves each free shape `k` of `detector` to body `k`'s predicted pose.
+fn place_free_shapes(bodies: &[BodyRecord], detector: &mut RobotDetector) {
+    for (k, body) in bodies.iter().enumerate() {
+        if let Some(shape) = detector.free_shape_mut(k) {
+            shape.x_world_shape = body.x_world_end;
+        }
     }
 }
