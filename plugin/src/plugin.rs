@@ -8,10 +8,10 @@ use bevy::ecs::resource::Resource;
 use bevy::ecs::schedule::{IntoScheduleConfigs, ScheduleLabel};
 use lagrange::simulate::Integrator;
 
+use crate::contacts::write_contacts;
 use crate::guard::report_failures;
 use crate::spawn::{despawn_changed, resolve_builtins, spawn_robots};
 use crate::step::{apply_inputs, step_robots};
-use crate::contacts::write_contacts;
 use crate::world::{sync_world, write_body_transforms};
 use crate::writeback::{write_joint_states, write_link_transforms};
 use crate::{Ground, LagrangeSystems, LagrangeWorld, RobotAsset, RobotAssetLoader, RobotDiverged, RobotSpawnFailed};

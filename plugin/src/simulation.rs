@@ -214,7 +214,10 @@ impl RobotSimulation {
         let Some(detector) = &mut self.detector else { return };
         detector.clear_world();
         if let Err(e) = world.attach(detector) {
-            warn!("robot `{}`: its collision shapes cannot meet the world's ({e}); it touches nothing", self.model().name());
+            warn!(
+                "robot `{}`: its collision shapes cannot meet the world's ({e}); it touches nothing",
+                self.model().name()
+            );
             self.detector = None;
         }
     }

@@ -56,6 +56,11 @@ impl LagrangeWorld {
         self.bodies.get(k).copied()
     }
 
+    /// The index in the world of the dynamic body on `entity`, if it is in it.
+    pub fn body_index(&self, entity: Entity) -> Option<usize> {
+        self.bodies.iter().position(|e| *e == entity)
+    }
+
     /// The rotation that shows the physics world (z up) in Bevy's world (y up): −90°
     /// about x.
     pub fn x_bevy_world() -> Quat {

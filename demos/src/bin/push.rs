@@ -7,7 +7,9 @@
 use std::path::Path;
 
 use bevy::prelude::*;
-use bevy_lagrange::{Collider, DynamicBody, JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, StaticBody};
+use bevy_lagrange::{
+    Collider, DynamicBody, JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, StaticBody,
+};
 use clap::Parser;
 use lagrange::simulate::Command;
 use lagrange_demos::app::{DemoSetup, demo_app};
@@ -92,7 +94,11 @@ fn sweep(t: f64) -> Vec<Command> {
     let (start, length) = SWEEP;
     let s = ((t - start) / length).clamp(0.0, 1.0);
     let shape = 0.5 * (1.0 - (std::f64::consts::PI * s).cos());
-    let rate = if (0.0..1.0).contains(&s) { 0.5 * std::f64::consts::PI * (std::f64::consts::PI * s).sin() / length } else { 0.0 };
+    let rate = if (0.0..1.0).contains(&s) {
+        0.5 * std::f64::consts::PI * (std::f64::consts::PI * s).sin() / length
+    } else {
+        0.0
+    };
     let mut commands: Vec<Command> = POSE.map(|q| Command::Position { q, qd: 0.0 }).to_vec();
     commands[0] = Command::Position { q: POSE[0] + (PAN_END - POSE[0]) * shape, qd: (PAN_END - POSE[0]) * rate };
     commands

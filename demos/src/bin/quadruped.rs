@@ -74,11 +74,8 @@ fn main() -> AppExit {
         JointState { q: crouched([0.0, 0.0, 0.25], [0.0, 0.0, 0.0, 1.0]), qd: vec![0.0; 18] },
         JointCommand(standing_commands()),
     ));
-    app.add_systems(
-        FixedUpdate,
-        (pd_at_spawn, push).after(LagrangeSystems::Prepare).before(LagrangeSystems::Step),
-    )
-    .add_systems(Update, (space_pushes, notes.run_if(resource_exists::<PanelText>)));
+    app.add_systems(FixedUpdate, (pd_at_spawn, push).after(LagrangeSystems::Prepare).before(LagrangeSystems::Step))
+        .add_systems(Update, (space_pushes, notes.run_if(resource_exists::<PanelText>)));
     app.run()
 }
 

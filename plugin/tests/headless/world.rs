@@ -2,7 +2,8 @@
 //! dropped on a static table on the table's top; a floating robot spawned above the
 //! ground lands on its four corners, carrying its weight; a box dropped on a robot's
 //! link stops on it (the robot's contacts name the box's entity); a dynamic body's
-//! `Transform` is its physics pose shown y up; bad colliders are left out.
+//! `Transform` is its physics pose shown y up (a free fall within 1 mm of g t²/2); bad
+//! colliders are left out.
 //!
 //! Tolerances as `rapier/tests/contact_world.rs`: rapier's own contacts (box on ground,
 //! on table) within 0.2 mm and 1e-3 m/s; the core's (robot on ground, box on the
@@ -44,19 +45,31 @@ fn run(app: &mut App, n: usize) {
 #[test]
 fn boxes_come_to_rest_on_the_ground_and_on_a_static_table() {
     let mut app = app(LagrangePlugin::new().with_ground(0.0), DT);
-    let on_ground = app.world_mut().spawn((Collider::cuboid(0.2, 0.2, 0.2), DynamicBody::density(500.0), Transform::from_xyz(1.0, 0.5, -0.5))).id();
+    let on_ground = app
+        .world_mut()
+        .spawn((Collider::cuboid(0.2, 0.2, 0.2), DynamicBody::density(500.0), Transform::from_xyz(1.0, 0.5, -0.5)))
+        .id();
     // A table 0.4 m high at x = -1, and a 0.1 m cube above it.
-    app.world_mut().spawn((Collider::cuboid(0.6, 0.4, 0.6), StaticBody::default(), Transform::from_xyz(-1.0, 0.2, 0.0)));
-    let on_table = app.world_mut().spawn((Collider::cuboid(0.1, 0.1, 0.1), DynamicBody::mass(0.5), Transform::from_xyz(-1.0, 0.7, 0.1))).id();
+    app.world_mut().spawn((
+        Collider::cuboid(0.6, 0.4, 0.6),
+        StaticBody::default(),
+        Transform::from_xyz(-1.0, 0.2, 0.0),
+    ));
+    let on_table = app
+        .world_mut()
+        .spawn((Collider::cuboid(0.1, 0.1, 0.1), DynamicBody::mass(0.5), Transform::from_xyz(-1.0, 0.7, 0.1)))
+        .id();
     run(&mut app, 2000);
     let at = |e: Entity| app.world().get::<Transform>(e).expect("body").translation;
     let (a, b) = (at(on_ground), at(on_table));
     assert!((a.y - 0.1).abs() < 2e-4, "box on the ground at y = {}", a.y);
     assert!((a.x - 1.0).abs() < 1e-4 && (a.z + 0.5).abs() < 1e-4, "box slid to {a}");
     assert!((b.y - 0.45).abs() < 2e-4, "box on the table at y = {}", b.y);
-    let world = app.world().resource::<LagrangeWorld>().world().expect("a world");
+    let physics = app.world().resource::<LagrangeWorld>();
+    let world = physics.world().expect("a world");
     assert_eq!(world.n_bodies(), 2);
-    assert!((world.body_mass(1).expect("body") - 0.5).abs() < 1e-6, "the cube weighs its mass");
+    let cube = physics.body_index(on_table).expect("in the world");
+    assert!((world.body_mass(cube).expect("body") - 0.5).abs() < 1e-6, "the cube weighs its mass");
     for k in 0..2 {
         let (v, w) = world.body_velocity(k).expect("body");
         assert!(v.norm() < 1e-3 && w.norm() < 1e-3, "body {k} still moves: {v}, {w}");
@@ -105,7 +118,10 @@ fn a_box_dropped_on_a_robot_link_stops_on_it() {
     let mut app = app(LagrangePlugin::new(), DT);
     let handle = robot_asset(&mut app, "turntable", TURNTABLE, false);
     let robot = app.world_mut().spawn((Robot(handle), Transform::default())).id();
-    let cube = app.world_mut().spawn((Collider::cuboid(0.2, 0.2, 0.2), DynamicBody::density(500.0), Transform::from_xyz(0.1, 1.0, 0.05))).id();
+    let cube = app
+        .world_mut()
+        .spawn((Collider::cuboid(0.2, 0.2, 0.2), DynamicBody::density(500.0), Transform::from_xyz(0.1, 1.0, 0.05)))
+        .id();
     until_spawned(&mut app, robot);
     run_steps(&mut app, robot, 2000);
     app.update();
@@ -122,19 +138,23 @@ fn a_dynamic_body_s_transform_is_its_physics_pose_shown_y_up() {
     let mut app = app(LagrangePlugin::new(), DT);
     let turned = Quat::from_euler(EulerRot::XYZ, 0.3, -0.5, 1.1);
     let start = Transform::from_xyz(0.3, 2.0, -0.4).with_rotation(turned).with_scale(Vec3::splat(2.0));
-    let ball = app.world_mut().spawn((Collider::Cylinder { half_height: 0.1, radius: 0.05 }, DynamicBody::density(1000.0), start)).id();
+    let body = app
+        .world_mut()
+        .spawn((Collider::Cylinder { half_height: 0.1, radius: 0.05 }, DynamicBody::density(1000.0), start))
+        .id();
     // A collider that cannot be: left out, with a warning.
     app.world_mut().spawn((Collider::Ball { radius: -1.0 }, DynamicBody::density(1000.0), Transform::default()));
     run(&mut app, 100);
-    let shown = *app.world().get::<Transform>(ball).expect("body");
+    let shown = *app.world().get::<Transform>(body).expect("body");
     let world = app.world().resource::<LagrangeWorld>().world().expect("a world");
     assert_eq!(world.n_bodies(), 1, "the bad collider is left out");
     let pose = world.body_pose(0).expect("body");
     let t = pose.translation;
     assert!((shown.translation - Vec3::new(t.x as f32, t.z as f32, -t.y as f32)).length() < 1e-6, "{shown:?} {t}");
-    // It fell freely (rapier's symplectic Euler: g dt² n(n+1)/2) and did not turn.
-    let fall = 9.81 * DT * DT * 100.0 * 101.0 / 2.0;
-    assert!((f64::from(shown.translation.y) - (2.0 - fall)).abs() < 1e-5, "at y = {}", shown.translation.y);
+    // It fell freely (within 1 mm of g t²/2: rapier's substepped symplectic Euler) and
+    // did not turn.
+    let fall = 9.81 * (100.0 * DT).powi(2) / 2.0;
+    assert!((f64::from(shown.translation.y) - (2.0 - fall)).abs() < 1e-3, "at y = {}", shown.translation.y);
     assert!(shown.rotation.angle_between(turned) < 1e-5, "turned to {}", shown.rotation);
     assert_eq!(shown.scale, Vec3::splat(2.0), "the scale is kept");
 }
