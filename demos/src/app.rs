@@ -58,6 +58,16 @@ pub fn demo_app(setup: &DemoSetup, args: &HarnessArgs) -> App {
     app
 }
 
+/// Core steps per fixed step in the demos with contact (1 ms each at [`PHYSICS_HZ`]).
+pub const CONTACT_SUBSTEPS: u32 = 2;
+
+/// Adds the Lagrange plugin with a ground at y = 0 ([`CONTACT_SUBSTEPS`] per fixed
+/// step) and contact gizmos on: the demos whose robots touch the world.
+pub fn add_world(app: &mut App) {
+    app.add_plugins(bevy_lagrange::LagrangePlugin::new().with_ground(0.0).with_substeps(CONTACT_SUBSTEPS))
+        .insert_resource(bevy_lagrange::LagrangeGizmos { contacts: true, ..default() });
+}
+
 /// The camera a demo starts with.
 #[derive(Resource, Clone, Copy, Debug)]
 struct StartCamera(OrbitCamera);

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use bevy::app::AppExit;
 use bevy_lagrange::RobotAsset;
 use lagrange_cad::urdf::UrdfOptions;
 
@@ -13,12 +14,19 @@ pub const SOLO12_URDF: &str =
 /// the model's order FL, FR, HL, HR).
 pub const CROUCH: [f64; 3] = [0.0, 0.8, -1.6];
 
-/// The Solo-12 with a floating base, or the import error as text.
-pub fn solo12() -> Result<RobotAsset, String> {
-    let description = lagrange_cad::load(Path::new(SOLO12_URDF), &UrdfOptions::default())
-        .map_err(|e| format!("cannot open {SOLO12_URDF}: {e}"))?;
-    let description = description.with_floating_base().map_err(|e| format!("{SOLO12_URDF}: {e}"))?;
-    Ok(RobotAsset::new(description))
+/// The Solo-12 with a floating base, or (the import error printed) the status to exit
+/// with.
+pub fn solo12() -> Result<RobotAsset, AppExit> {
+    let floating = lagrange_cad::load(Path::new(SOLO12_URDF), &UrdfOptions::default())
+        .map_err(|e| format!("cannot open {SOLO12_URDF}: {e}"))
+        .and_then(|d| d.with_floating_base().map_err(|e| format!("{SOLO12_URDF}: {e}")));
+    match floating {
+        Ok(description) => Ok(RobotAsset::new(description)),
+        Err(e) => {
+            eprintln!("error: {e}");
+            Err(AppExit::error())
+        }
+    }
 }
 
 /// The configuration \[m, rad\]: the base at `position` with orientation quaternion

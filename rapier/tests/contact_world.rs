@@ -61,18 +61,19 @@ fn a_floating_box_dropped_on_the_ground_rests_at_its_half_height() {
     assert!((lift - 2.0 * 9.81).abs() < 1e-6 * 2.0 * 9.81, "{lift} N");
 }
 
+/// A turntable: a 1 m × 1 m plate, its top at z = 0.55, on a hinge about z.
+const TURNTABLE: &str = r#"<robot name="turntable">
+  <link name="base"/>
+  <link name="plate">
+    <inertial><mass value="5"/><inertia ixx="0.42" ixy="0" ixz="0" iyy="0.42" iyz="0" izz="0.83"/></inertial>
+    <collision><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
+  <joint name="spin" type="continuous"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
+</robot>"#;
+
 #[test]
 fn a_rapier_box_dropped_on_a_robot_link_stops_on_it() {
-    // A turntable: a 1 m × 1 m plate, its top at z = 0.55, on a hinge about z that the
-    // box's weight cannot turn.
-    let urdf = r#"<robot name="turntable">
-      <link name="base"/>
-      <link name="plate">
-        <inertial><mass value="5"/><inertia ixx="0.42" ixy="0" ixz="0" iyy="0.42" iyz="0" izz="0.83"/></inertial>
-        <collision><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
-      <joint name="spin" type="continuous"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
-    </robot>"#;
-    let description = load_urdf("turntable", urdf);
+    // The turntable: the box's weight cannot turn it.
+    let description = load_urdf("turntable", TURNTABLE);
     let mut world = world_with(&description, &[0.0]);
     let drop = Transform::from_translation(Vector3::new(0.1, -0.05, 1.0));
     let index = world.add_body(FreeBody::at_rest(SharedShape::cuboid(0.1, 0.1, 0.1), 500.0, drop)).expect("box");
@@ -143,16 +144,9 @@ fn a_rapier_box_rests_on_the_world_s_ground() {
 
 #[test]
 fn a_robot_stepped_outside_the_world_moves_as_one_inside_it() {
-    // The turntable of the test above, with a box on its plate: once as the world's own
-    // robot, once stepped by the caller between `begin_step` and `end_step`.
-    let urdf = r#"<robot name="turntable">
-      <link name="base"/>
-      <link name="plate">
-        <inertial><mass value="5"/><inertia ixx="0.42" ixy="0" ixz="0" iyy="0.42" iyz="0" izz="0.83"/></inertial>
-        <collision><geometry><box size="1.0 1.0 0.1"/></geometry></collision></link>
-      <joint name="spin" type="continuous"><parent link="base"/><child link="plate"/><origin xyz="0 0 0.5"/><axis xyz="0 0 1"/></joint>
-    </robot>"#;
-    let description = load_urdf("turntable", urdf);
+    // The turntable with a box dropped on its plate: once as the world's own robot, once
+    // stepped by the caller between `begin_step` and `end_step`.
+    let description = load_urdf("turntable", TURNTABLE);
     let drop = Transform::from_translation(Vector3::new(0.3, -0.05, 0.7));
     let body = FreeBody::at_rest(SharedShape::cuboid(0.1, 0.1, 0.1), 500.0, drop);
     let mut inside = world_with(&description, &[0.0]);

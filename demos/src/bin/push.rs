@@ -7,12 +7,10 @@
 use std::path::Path;
 
 use bevy::prelude::*;
-use bevy_lagrange::{
-    Collider, DynamicBody, JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, StaticBody,
-};
+use bevy_lagrange::{Collider, DynamicBody, JointCommand, JointState, Robot, RobotAsset, StaticBody};
 use clap::Parser;
 use lagrange::simulate::Command;
-use lagrange_demos::app::{DemoSetup, demo_app};
+use lagrange_demos::app::{DemoSetup, add_world, demo_app};
 use lagrange_demos::args::HarnessArgs;
 use lagrange_demos::autopilot::{Autopilot, AutopilotPlugin};
 use lagrange_demos::bodies::BodyColor;
@@ -54,9 +52,8 @@ fn main() -> AppExit {
         }
     };
     let mut app = demo_app(&setup, &cli.harness);
-    app.add_plugins((LagrangePlugin::new().with_ground(0.0).with_substeps(2), AutopilotPlugin))
-        .insert_resource(LagrangeGizmos { contacts: true, ..default() })
-        .add_systems(Update, notes.run_if(resource_exists::<PanelText>));
+    add_world(&mut app);
+    app.add_plugins(AutopilotPlugin).add_systems(Update, notes.run_if(resource_exists::<PanelText>));
     let handle = app.world_mut().resource_mut::<Assets<RobotAsset>>().add(ur5);
     let world = app.world_mut();
     world.spawn((

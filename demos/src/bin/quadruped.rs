@@ -5,14 +5,11 @@
 //! each and an arrow of its force (1 cm per N).
 
 use bevy::prelude::*;
-use bevy_lagrange::{
-    JointCommand, JointState, LagrangeGizmos, LagrangePlugin, LagrangeSystems, Robot, RobotAsset, RobotContacts,
-    RobotSimulation,
-};
+use bevy_lagrange::{JointCommand, JointState, LagrangeSystems, Robot, RobotAsset, RobotContacts, RobotSimulation};
 use clap::Parser;
 use lagrange::Force;
 use lagrange::simulate::{Command, Controller, Gains};
-use lagrange_demos::app::{DemoSetup, demo_app};
+use lagrange_demos::app::{DemoSetup, add_world, demo_app};
 use lagrange_demos::args::HarnessArgs;
 use lagrange_demos::camera::OrbitCamera;
 use lagrange_demos::panel::PanelText;
@@ -57,15 +54,11 @@ fn main() -> AppExit {
     };
     let solo = match solo12() {
         Ok(solo) => solo,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return AppExit::error();
-        }
+        Err(exit) => return exit,
     };
     let mut app = demo_app(&setup, &cli.harness);
-    app.add_plugins(LagrangePlugin::new().with_ground(0.0).with_substeps(2))
-        .insert_resource(LagrangeGizmos { contacts: true, ..default() })
-        .insert_resource(Pushes { scheduled: cli.push_at, ..default() });
+    add_world(&mut app);
+    app.insert_resource(Pushes { scheduled: cli.push_at, ..default() });
     let handle = app.world_mut().resource_mut::<Assets<RobotAsset>>().add(solo);
     app.world_mut().spawn((
         Name::new("solo12"),

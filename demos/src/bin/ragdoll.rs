@@ -4,9 +4,9 @@
 //! links solved by Lagrange).
 
 use bevy::prelude::*;
-use bevy_lagrange::{Collider, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, StaticBody};
+use bevy_lagrange::{Collider, JointState, Robot, RobotAsset, StaticBody};
 use clap::Parser;
-use lagrange_demos::app::{DemoSetup, demo_app};
+use lagrange_demos::app::{DemoSetup, add_world, demo_app};
 use lagrange_demos::args::HarnessArgs;
 use lagrange_demos::bodies::BodyColor;
 use lagrange_demos::camera::OrbitCamera;
@@ -32,14 +32,10 @@ fn main() -> AppExit {
     };
     let solo = match solo12() {
         Ok(solo) => solo,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return AppExit::error();
-        }
+        Err(exit) => return exit,
     };
     let mut app = demo_app(&setup, &cli.harness);
-    app.add_plugins(LagrangePlugin::new().with_ground(0.0).with_substeps(2))
-        .insert_resource(LagrangeGizmos { contacts: true, ..default() });
+    add_world(&mut app);
     let handle = app.world_mut().resource_mut::<Assets<RobotAsset>>().add(solo);
     let world = app.world_mut();
     // Tilted 0.5 rad about x and 0.3 rad about y, 0.6 m up over the top step, thrown
