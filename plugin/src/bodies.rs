@@ -4,9 +4,7 @@ use bevy::ecs::component::Component;
 use bevy::transform::components::Transform;
 use lagrange_cad::Surface;
 
-use crate::Collider;
-
-/// A body that never moves (a table, a wall, a step), of the entity's [`Collider`],
+/// A body that never moves (a table, a wall, a step), of the entity's [`crate::Collider`],
 /// placed by its `Transform` (in Bevy's world frame: give the entity no parent). Robots
 /// and [`DynamicBody`]s touch it. Changing it or its collider rebuilds the world.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
@@ -23,7 +21,7 @@ impl Default for StaticBody {
     }
 }
 
-/// A rigid body moved by rapier3d, of the entity's [`Collider`] and uniform density:
+/// A rigid body moved by rapier3d, of the entity's [`crate::Collider`] and uniform density:
 /// its `Transform` (Bevy's world frame: give the entity no parent) is where it starts,
 /// and the plugin writes it in [`crate::LagrangeSystems::Writeback`]. Robots push it
 /// (their contacts are solved by Lagrange), and it touches the ground, static bodies
