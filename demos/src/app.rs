@@ -6,6 +6,7 @@ use bevy::prelude::*;
 use bevy::window::WindowResolution;
 
 use crate::args::HarnessArgs;
+use crate::bodies::BodyVisualsPlugin;
 use crate::camera::{OrbitCamera, OrbitCameraPlugin};
 use crate::drive::DrivePlugin;
 use crate::harness::HarnessPlugin;
@@ -46,6 +47,7 @@ pub fn demo_app(setup: &DemoSetup, args: &HarnessArgs) -> App {
                 OrbitCameraPlugin,
                 PanelPlugin { visible: !args.no_panel },
                 DrivePlugin,
+                BodyVisualsPlugin,
                 StagePlugin { ground_size: setup.ground_size },
             ))
             .insert_resource(PanelText { title: setup.title.clone(), ..default() })
@@ -54,6 +56,16 @@ pub fn demo_app(setup: &DemoSetup, args: &HarnessArgs) -> App {
     }
     app.insert_resource(Time::<Fixed>::from_hz(PHYSICS_HZ)).add_plugins(HarnessPlugin { args: args.clone() });
     app
+}
+
+/// Core steps per fixed step in the demos with contact (1 ms each at [`PHYSICS_HZ`]).
+pub const CONTACT_SUBSTEPS: u32 = 2;
+
+/// Adds the Lagrange plugin with a ground at y = 0 ([`CONTACT_SUBSTEPS`] per fixed
+/// step) and contact gizmos on: the demos whose robots touch the world.
+pub fn add_world(app: &mut App) {
+    app.add_plugins(bevy_lagrange::LagrangePlugin::new().with_ground(0.0).with_substeps(CONTACT_SUBSTEPS))
+        .insert_resource(bevy_lagrange::LagrangeGizmos { contacts: true, ..default() });
 }
 
 /// The camera a demo starts with.
