@@ -73,9 +73,8 @@ fn the_quadruped_stands_on_its_feet_at_the_height_its_kinematics_gives() {
     assert!(lowest.abs() < 2e-3, "the feet are {lowest} m off the ground");
     assert!(tilt < 1.0, "the base tilts {tilt}°");
     assert!(q[2] > 0.15, "it stands (base at {} m)", q[2]);
-    // Not quite still: the hind knees keep flexing by about 0.03 rad/s (the base sinks
-    // 1 mm/s) with the same speed at friction 0.8 and 1.9, so no foot slides; the foot
-    // hulls pivot on an edge. Left for an issue.
+    // Not quite still: a hip keeps turning at about 0.03 rad/s (the base sinks about
+    // 1 mm/s), the same at friction 0.8 and 1.9, so no foot slides. Cause not found yet.
     assert!(speed < 0.05, "it has settled (|q̇| {speed})");
     assert!(robot.contacts().len() >= 4, "on its feet: {} contacts", robot.contacts().len());
 }

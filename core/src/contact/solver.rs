@@ -59,6 +59,8 @@ pub struct ContactSolver {
     target: Vec<f64>,
     /// The contacts of the last solve, with their impulses.
     pub(crate) results: Vec<ContactImpulse>,
+    /// The solve before: its impulses start this one where contacts persist.
+    previous: Vec<ContactImpulse>,
     factor: DMatrix<f64>,
     column: DVector<f64>,
     /// \[m/s\] a robot velocity change (the position correction's).
@@ -84,6 +86,7 @@ impl ContactSolver {
             lambda: Vec::new(),
             target: Vec::new(),
             results: Vec::new(),
+            previous: Vec::new(),
             factor: DMatrix::zeros(nv, nv),
             column: DVector::zeros(nv),
             pseudo_velocity: DVector::zeros(nv),
@@ -97,6 +100,40 @@ impl ContactSolver {
     /// The contacts of the last solve with their impulses and forces.
     pub fn results(&self) -> &[ContactImpulse] {
         &self.results
+    }
+
+    /// Keeps the last solve's results for warm starting and empties them (no
+    /// allocation: the two buffers are swapped).
+    pub(crate) fn begin(&mut self) {
+        std::mem::swap(&mut self.results, &mut self.previous);
+        self.results.clear();
+    }
+
+    /// Applies, as a first guess, the impulse each contact had in the previous solve
+    /// when it persists (same bodies, point within 2 mm, normal within 8°), projected
+    /// on its friction disk: resting contacts then converge in a few sweeps instead of
+    /// hundreds. Call after the targets are set (they read the velocities before any
+    /// impulse).
+    pub(crate) fn warm_start(&mut self, contacts: &[Contact], qd: &mut DVector<f64>, bodies: &mut [ExternalBody]) {
+        for (c, contact) in contacts.iter().enumerate() {
+            let Some(previous) = self.previous.iter().find(|p| {
+                p.contact.body == contact.body
+                    && p.contact.touches == contact.touches
+                    && (p.contact.point - contact.point).norm() < 2e-3
+                    && p.contact.normal.dot(&contact.normal) > 0.99
+            }) else {
+                continue;
+            };
+            let local = self.frames[c].tr_mul(&previous.impulse);
+            let normal = local.x.max(0.0);
+            let tangent = nalgebra::Vector2::new(local.y, local.z);
+            let limit = contact.friction * normal;
+            let tangent = if tangent.norm() > limit { tangent * (limit / tangent.norm()) } else { tangent };
+            let guess = Vector3::new(normal, tangent.x, tangent.y);
+            if guess != Vector3::zeros() {
+                self.step_impulse(c, contact, &guess, qd, bodies);
+            }
+        }
     }
 
     /// Prepares `contacts` at the configuration whose poses and mass matrix are in

@@ -690,7 +690,7 @@ impl Simulator {
         crate::crba(model, data, &state.q);
         c.contacts.clear();
         detector.detect(model, data, c.settings.margin, &mut c.contacts);
-        c.solver.results.clear();
+        c.solver.begin();
         if c.contacts.is_empty() {
             return false;
         }
@@ -725,6 +725,7 @@ impl Simulator {
             c.solver.set_target(i, target);
         }
         c.qd_before.copy_from(&state.qd);
+        c.solver.warm_start(&c.contacts, &mut state.qd, bodies);
         c.solver.solve_velocities(&c.contacts, &mut state.qd, bodies, &c.settings, true);
         c.solver.zero_held(&mut state.qd);
         for (i, contact) in c.contacts.iter().enumerate() {

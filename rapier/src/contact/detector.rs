@@ -241,6 +241,7 @@ impl ContactDetector for RobotDetector {
             let moves = shape.body != 0;
             if let (true, Some(ground), Some(pose)) = (moves, &self.ground, &ground_pose) {
                 let lowest = from_real(self.spheres[k].center.z - self.spheres[k].radius);
+                let start = contacts.len();
                 if lowest <= ground.height + margin
                     && !ground.contacts(shape, &self.x_world_shape[k], margin, &mut self.feature, contacts)
                 {
@@ -252,6 +253,7 @@ impl ContactDetector for RobotDetector {
                     };
                     narrow::contacts(&mut self.ground_caches[k], &robot, &other, margin, contacts);
                 }
+                merge_close(contacts, start);
             }
             for (s, world) in self.statics.iter().enumerate().filter(|_| moves) {
                 let pose = &self.static_poses[s];
@@ -286,6 +288,29 @@ impl ContactDetector for RobotDetector {
             narrow::contacts(cache, &robot, &other, margin, contacts);
         }
     }
+}
+
+/// \[m\] a shape's contacts with the ground all within this distance of their centre
+/// are one contact: a rounded foot's hull touches on a facet a few millimetres wide,
+/// and three nearly coincident rows slow the solve by hundreds of sweeps for nothing
+/// (they can carry no moment a point foot cannot).
+pub const MERGE_RADIUS: f64 = 5e-3;
+
+/// Replaces the contacts from `start` on by one at their centre, with the deepest
+/// distance, when they all lie within [`MERGE_RADIUS`] of it.
+fn merge_close(contacts: &mut Vec<Contact>, start: usize) {
+    let n = contacts.len() - start;
+    if n < 2 {
+        return;
+    }
+    let centre = contacts[start..].iter().map(|c| c.point).sum::<nalgebra::Vector3<f64>>() / n as f64;
+    if contacts[start..].iter().any(|c| (c.point - centre).norm() > MERGE_RADIUS) {
+        return;
+    }
+    let deepest = contacts[start..].iter().fold(f64::INFINITY, |d, c| d.min(c.distance));
+    contacts[start].point = centre;
+    contacts[start].distance = deepest;
+    contacts.truncate(start + 1);
 }
 
 /// Whether two bounding spheres come within `margin` \[m\] of each other.
