@@ -64,6 +64,10 @@ render dc_motor_arm dc_motor_arm
 render rr_simulink rr_simulink
 render scara scara
 render rapier_side_by_side rapier_side_by_side
+# Robots in a world with contact: standing, pushing boxes, falling onto steps.
+render quadruped quadruped
+render push push
+render ragdoll ragdoll
 render urdf_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0
 render robot_toml_rr_arm urdf_viewer assets/rr_arm.robot.toml --wave
 # CAD exports kept in the repository: a Simscape 2G parallel wrist (loops cut) and the
@@ -116,6 +120,9 @@ if $docs; then
     "$bin/gallery" --frames 150 --screenshot docs/gallery.png > /dev/null 2>&1 || fail "docs/gallery.png"
     "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0 --frames 90 --screenshot docs/urdf_viewer_ur5.png > /dev/null 2>&1 || fail "docs/urdf_viewer_ur5.png"
     "$bin/rapier_side_by_side" --frames 150 --screenshot docs/rapier_side_by_side.png > /dev/null 2>&1 || fail "docs/rapier_side_by_side.png"
+    for demo in quadruped push ragdoll; do
+        "$bin/$demo" --frames 150 --screenshot "docs/$demo.png" > /dev/null 2>&1 || fail "docs/$demo.png"
+    done
 fi
 
 echo "render check: $(( $(date +%s) - start )) s in all"
