@@ -15,8 +15,10 @@ use nalgebra::DVector;
 
 const DT: f64 = 1e-3;
 
-/// The quadruped dropped in a crouch (HFE 0.8, KFE −1.6) and settled for 1 s.
-fn standing(integrator: Integrator) -> (World, SimState) {
+/// The quadruped dropped in a crouch (HFE 0.8, KFE −1.6) and settled for 1 s: every
+/// collision shape against the ground and the others (`feet_only` false), or only the
+/// four feet against the ground, as `mujoco_quadruped.py` sets MuJoCo up.
+fn standing(integrator: Integrator, feet_only: bool) -> (World, SimState) {
     let urdf = lagrange_test_support::repo_file("assets/example-robot-data/robots/solo_description/robots/solo12.urdf");
     let description = lagrange_cad::load(&urdf, &UrdfOptions::default()).unwrap().with_floating_base().unwrap();
     let model = description.model().clone();
@@ -34,6 +36,11 @@ fn standing(integrator: Integrator) -> (World, SimState) {
     let mut detector =
         RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).unwrap();
     detector.disable_pairs_touching_at(&model, &q);
+    if feet_only {
+        let feet: Vec<_> =
+            detector.shapes().iter().filter(|s| s.link.ends_with("_FOOT")).cloned().collect();
+        detector = RobotDetector::new(&model, feet, &[]).unwrap();
+    }
     let mut world = World::new(DT, model.gravity()).unwrap();
     world.set_ground(Ground { height: 0.0, surface: Surface::DEFAULT }).unwrap();
     world.add_robot(simulator, SimState::new(q, DVector::zeros(model.nv())), detector).unwrap();
@@ -46,12 +53,15 @@ fn standing(integrator: Integrator) -> (World, SimState) {
 
 fn contact_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("contact_step/solo12_standing");
-    for integrator in [Integrator::SemiImplicitEuler, Integrator::Rk4] {
-        let (mut world, settled) = standing(integrator);
+    for (integrator, feet_only) in
+        [(Integrator::SemiImplicitEuler, true), (Integrator::SemiImplicitEuler, false), (Integrator::Rk4, false)]
+    {
+        let (mut world, settled) = standing(integrator, feet_only);
         let contacts = world.robots()[0].contacts().len();
-        eprintln!("solo12 standing, {}: {contacts} contact points", integrator.name());
+        let shapes = if feet_only { "feet only" } else { "all shapes" };
+        eprintln!("solo12 standing, {}, {shapes}: {contacts} contact points", integrator.name());
         let mut steps = 0;
-        group.bench_function(format!("lagrange world step, {}", integrator.name()), |b| {
+        group.bench_function(format!("{}, {shapes}", integrator.name()), |b| {
             b.iter(|| {
                 // Back to the settled state every simulated second.
                 steps += 1;
