@@ -37,8 +37,7 @@ fn standing(integrator: Integrator, feet_only: bool) -> (World, SimState) {
         RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).unwrap();
     detector.disable_pairs_touching_at(&model, &q);
     if feet_only {
-        let feet: Vec<_> =
-            detector.shapes().iter().filter(|s| s.link.ends_with("_FOOT")).cloned().collect();
+        let feet: Vec<_> = detector.shapes().iter().filter(|s| s.link.ends_with("_FOOT")).cloned().collect();
         detector = RobotDetector::new(&model, feet, &[]).unwrap();
     }
     let mut world = World::new(DT, model.gravity()).unwrap();
