@@ -34,7 +34,7 @@ pub enum RapierError {
     #[error("0 substeps per step; expected at least 1")]
     NoSubsteps,
     /// A vector of the wrong size.
-    #[error("{what} has {got} entries, expected {expected} (one per joint)")]
+    #[error("{what} has {got} entries, expected {expected} (nq for q, nv for velocities and torques)")]
     Size {
         /// Which vector.
         what: &'static str,

@@ -101,6 +101,7 @@ pub mod compare;
 pub mod contact;
 mod convert;
 mod error;
+mod free_root;
 mod joint;
 mod mass;
 mod options;

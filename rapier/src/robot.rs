@@ -8,37 +8,49 @@ use rapier3d::pipeline::PhysicsWorld;
 use crate::error::RapierError;
 use crate::mass::{InertiaFloor, mass_properties};
 use crate::options::RapierOptions;
-use crate::{convert, joint};
+use crate::{convert, free_root, joint};
 
 /// A [`Model`] built a second time from rapier3d multibody joints.
 ///
-/// - **Bodies**: one dynamic rigid body per moving body `1..=nv`, its frame at the
+/// - **Bodies**: one dynamic rigid body per moving body, its frame at the
 ///   body's centre of mass with the body frame's axes, its mass and principal moments
 ///   set as mass properties (the principal axes as the mass properties' frame); no
-///   colliders. The world (body 0) is a fixed rigid body at the origin, the root of the
-///   multibody; what is welded to it plays no part in the dynamics.
+///   colliders unless [`Self::attach_colliders`] adds the robot's. The world (body 0) is
+///   a fixed rigid body at the origin, the root of the multibody; what is welded to it
+///   plays no part in the dynamics.
+/// - **Free root**: a model whose root joint is a free-flyer (a floating base) has the
+///   base's dynamic rigid body as the multibody's root instead, which rapier gives six
+///   free degrees of freedom (its generalized velocities 0..6); the world's fixed body
+///   is then outside the multibody. Our `q`/`v` of the free-flyer map to rapier's root
+///   pose and world-frame velocities (module `free_root`).
 /// - **Joints**: revolute (and continuous) and prismatic multibody joints with the
-///   model's axes and placements; rapier's coordinate of joint `k` is `q[k]` exactly
+///   model's axes and placements (spherical joints are refused); rapier's coordinate of
+///   scalar joint `k` is its `q` exactly
 ///   (same zero and sign: the anchor frames' x axis is the joint axis) and its generalized velocity is
-///   `qd[k]`. Rapier's default joint damping (0.1 on angular DoFs) is set to zero, no
+///   its `qd`. Rapier's default joint damping (0.1 on angular DoFs) is set to zero, no
 ///   limits, no motors, no friction; each joint's armature `r² I_m` is passed as
 ///   rapier's per-DoF armature.
 /// - **Torques**: joint `k`'s torque τ is applied as an equal and opposite pair on
 ///   the two bodies it joins, so that its only generalized force is τ on `q[k]`: a
 ///   torque ±τ·axis for a revolute joint, a force ±τ·axis through the child's centre of
-///   mass for a prismatic one. Rapier keeps body forces in world axes for a whole step
+///   mass for a prismatic one; a free-flyer's six entries (force, then moment about
+///   the base frame's origin, base axes) act on the base. Rapier keeps body forces in world axes for a whole step
 ///   (all its substeps); they are recomputed from the pose at each step's start.
 /// - **Gravity** is the model's.
 pub struct RapierRobot {
     world: PhysicsWorld,
     model: Model,
     multibody: MultibodyIndex,
+    /// The fixed rigid body of the world (body 0), at the origin.
+    world_body: RigidBodyHandle,
     /// Rigid body of each moving body, index `k` for body `k + 1`.
     bodies: Vec<RigidBodyHandle>,
     /// Multibody link index of each moving body.
     links: Vec<usize>,
-    /// Rapier DoF (assembly id) of each joint.
+    /// Rapier's first DoF (assembly id) of each joint.
     dofs: Vec<usize>,
+    /// Whether joint 0 is a free-flyer, the multibody's free root.
+    free_root: bool,
     /// [m] each moving body's centre of mass in its body frame.
     coms: Vec<Vector3<f64>>,
     floors: Vec<InertiaFloor>,
@@ -60,13 +72,18 @@ impl RapierRobot {
         if options.substeps == 0 {
             return Err(RapierError::NoSubsteps);
         }
-        let nv = model.nv();
-        if nv == 0 {
-            return Err(RapierError::NoJoints { robot: model.name().to_string() });
-        }
-        if let Some(joint) = model.joints().iter().find(|j| !j.kind.is_scalar()) {
+        let (nv, nb) = (model.nv(), model.n_joints());
+        let free_root = model.has_floating_base();
+        let refused = model.joints().iter().enumerate().find(|(k, j)| {
+            j.kind == JointKind::Spherical || (j.kind == JointKind::FreeFlyer && (*k > 0 || !free_root))
+        });
+        if let Some((_, joint)) = refused {
             let (robot, joint, kind) = (model.name().to_string(), joint.name.clone(), joint.kind.name());
             return Err(RapierError::NotScalar { robot, joint, kind });
+        }
+        if model.n_joints() == usize::from(free_root) {
+            // A lone free body makes no multibody.
+            return Err(RapierError::NoJoints { robot: model.name().to_string() });
         }
         let mut world = PhysicsWorld::new();
         world.gravity = convert::to_vector(&model.gravity());
@@ -74,11 +91,11 @@ impl RapierRobot {
         world.integration_parameters.num_solver_iterations = options.substeps;
         let root = world.insert_body(RigidBodyBuilder::fixed());
         // Placements of the body frames at q = 0, world first.
-        let mut x_world_body = vec![Transform::identity(); nv + 1];
+        let mut x_world_body = vec![Transform::identity(); nb + 1];
         let mut handles = vec![root];
         let mut coms = vec![Vector3::zeros()];
         let mut floors = Vec::new();
-        for i in 1..=nv {
+        for i in 1..=nb {
             let joint = model.joint(i);
             let parent = model.parent(i);
             x_world_body[i] = x_world_body[parent] * joint.x_parent_joint;
@@ -98,10 +115,13 @@ impl RapierRobot {
                     .angular_damping(0.0)
                     .can_sleep(false),
             );
-            let data = joint::multibody_joint(joint, &coms[parent], &com);
-            world
-                .insert_multibody_joint(handles[parent], body, data)
-                .ok_or_else(|| RapierError::JointRefused { joint: joint.name.clone() })?;
+            // The free root joins the world through no multibody joint.
+            if joint.kind != JointKind::FreeFlyer {
+                let data = joint::multibody_joint(joint, &coms[parent], &com);
+                world
+                    .insert_multibody_joint(handles[parent], body, data)
+                    .ok_or_else(|| RapierError::JointRefused { joint: joint.name.clone() })?;
+            }
             handles.push(body);
             coms.push(com);
         }
@@ -111,20 +131,23 @@ impl RapierRobot {
         let multibody = link_ids[0].multibody;
         let links: Vec<usize> = link_ids.iter().map(|l| l.id).collect();
         let mb = world.multibody_joints.get_multibody_mut(multibody).expect("inserted");
-        // Fixes the root (drops its free DoFs) so that the assembly ids are final.
+        // Fixes the root (drops its free DoFs), or frees the base, so that the assembly
+        // ids are final.
         mb.forward_kinematics(&world.bodies, true);
         let dofs: Vec<usize> = links.iter().map(|l| mb.link(*l).expect("link").assembly_id()).collect();
         mb.damping_mut().fill(0.0);
-        for (k, dof) in dofs.iter().enumerate() {
+        for (k, dof) in dofs.iter().enumerate().skip(usize::from(free_root)) {
             mb.armature_mut()[*dof] = convert::to_real(model.joints()[k].actuator.armature());
         }
         let mut robot = Self {
             world,
             model: model.clone(),
             multibody,
+            world_body: root,
             bodies,
             links,
             dofs,
+            free_root,
             coms: coms[1..].to_vec(),
             floors,
             tau: DVector::zeros(nv),
@@ -132,7 +155,7 @@ impl RapierRobot {
             options,
             time: 0.0,
         };
-        robot.set_state(&DVector::zeros(nv), &DVector::zeros(nv))?;
+        robot.set_state(&lagrange::configuration::neutral(model), &DVector::zeros(nv))?;
         Ok(robot)
     }
 
@@ -170,11 +193,11 @@ impl RapierRobot {
         &mut self.world
     }
 
-    /// The rigid body of body `i` (1 ≤ i ≤ nv), whose frame sits at the body's centre of
+    /// The rigid body of body `i` (1 ≤ i ≤ number of joints), whose frame sits at the body's centre of
     /// mass with the body frame's axes.
     ///
     /// # Panics
-    /// When `i` is 0 or larger than `nv`.
+    /// When `i` is 0 or larger than the number of joints.
     pub fn rigid_body(&self, i: usize) -> RigidBodyHandle {
         self.bodies[i - 1]
     }
@@ -184,37 +207,70 @@ impl RapierRobot {
         &self.world.multibody_joints[self.multibody]
     }
 
-    fn check_size(&self, what: &'static str, v: &DVector<f64>) -> Result<(), RapierError> {
-        let expected = self.model.nv();
+    /// The fixed rigid body of the world (body 0) at the origin, which carries what is
+    /// welded to the world.
+    pub fn world_body(&self) -> RigidBodyHandle {
+        self.world_body
+    }
+
+    /// \[m\] body `i`'s centre of mass in its body frame: the offset of its rigid
+    /// body's frame (1 ≤ i ≤ number of joints).
+    ///
+    /// # Panics
+    /// When `i` is 0 or larger than the number of joints.
+    pub fn center_of_mass(&self, i: usize) -> Vector3<f64> {
+        self.coms[i - 1]
+    }
+
+    fn check_size(&self, what: &'static str, v: &DVector<f64>, expected: usize) -> Result<(), RapierError> {
         if v.len() == expected { Ok(()) } else { Err(RapierError::Size { what, got: v.len(), expected }) }
     }
 
-    /// Puts the robot at `q` [rad or m] moving at `qd` [rad/s or m/s] (model joint
-    /// order), updates the link poses and resets the time to 0.
+    /// Puts the robot at `q` [rad or m; a free-flyer's as `[x y z qx qy qz qw]`, `nq`
+    /// entries] moving at `qd` [rad/s or m/s; a free-flyer's `[v ω]` in base axes, `nv`
+    /// entries], updates the link poses and resets the time to 0.
     pub fn set_state(&mut self, q: &DVector<f64>, qd: &DVector<f64>) -> Result<(), RapierError> {
-        self.check_size("q", q)?;
-        self.check_size("qd", qd)?;
+        self.check_size("q", q, self.model.nq())?;
+        self.check_size("qd", qd, self.model.nv())?;
+        let root_velocity = if self.free_root {
+            let x_world_base = free_root::base_pose(&q.as_slice()[..7]);
+            let com = self.coms[0];
+            let x_world_rigid = x_world_base * Transform::from_translation(com);
+            self.world.bodies[self.bodies[0]].set_position(convert::to_pose(&x_world_rigid), true);
+            let (v, w) = (qd.fixed_rows::<3>(0).into_owned(), qd.fixed_rows::<3>(3).into_owned());
+            Some(free_root::to_rapier_velocity(&x_world_base, &com, &v, &w))
+        } else {
+            None
+        };
         let mb = self.world.multibody_joints.get_multibody_mut(self.multibody).expect("built");
-        for (k, &link) in self.links.iter().enumerate() {
+        let scalar = usize::from(self.free_root);
+        for (k, &link) in self.links.iter().enumerate().skip(scalar) {
             let link = mb.link_mut(link).expect("built");
             // A fresh joint has coordinate 0; the displacement makes it exactly f32(q).
             link.joint = MultibodyJoint::new(link.joint.data, false);
-            link.joint.apply_displacement(&[convert::to_real(q[k])]);
+            link.joint.apply_displacement(&[convert::to_real(q[self.model.idx_q(k)])]);
         }
         let mut velocities = mb.generalized_velocity_mut();
-        for (k, &dof) in self.dofs.iter().enumerate() {
-            velocities[dof] = convert::to_real(qd[k]);
+        for (k, &dof) in self.dofs.iter().enumerate().skip(scalar) {
+            velocities[dof] = convert::to_real(qd[self.model.idx_v(k)]);
         }
-        mb.forward_kinematics(&self.world.bodies, false);
+        if let Some((linvel, angvel)) = root_velocity {
+            for (r, x) in linvel.iter().chain(angvel.iter()).enumerate() {
+                velocities[r] = convert::to_real(*x);
+            }
+        }
+        // A free root takes its pose from its rigid body.
+        mb.forward_kinematics(&self.world.bodies, self.free_root);
         mb.update_rigid_bodies(&mut self.world.bodies, true);
         self.time = 0.0;
         Ok(())
     }
 
-    /// Sets the joint torques [N m or N, model joint order], applied at every step
-    /// until changed.
+    /// Sets the generalized forces [N m or N, `nv` entries; a free-flyer's: force \[N\]
+    /// then moment [N m] about the base frame's origin, base axes], applied at every
+    /// step until changed.
     pub fn set_torques(&mut self, tau: &DVector<f64>) -> Result<(), RapierError> {
-        self.check_size("tau", tau)?;
+        self.check_size("tau", tau, self.model.nv())?;
         self.tau.copy_from(tau);
         Ok(())
     }
@@ -224,18 +280,17 @@ impl RapierRobot {
         self.apply_torques();
         self.world.step();
         self.time += self.options.dt;
-        let mb = &self.world.multibody_joints[self.multibody];
-        let velocities = mb.generalized_velocity();
+        let (q, qd) = (self.q(), self.qd());
         for (k, joint) in self.model.joints().iter().enumerate() {
-            let coords = mb.link(self.links[k]).expect("built").joint().coords();
-            let position = coords[joint::coordinate_index(joint.kind)];
-            for (what, value) in [("position", position), ("velocity", velocities[self.dofs[k]])] {
-                if !value.is_finite() {
+            let positions = q.rows(self.model.idx_q(k), joint.kind.nq());
+            let velocities = qd.rows(self.model.idx_v(k), joint.kind.nv());
+            for (what, values) in [("position", positions), ("velocity", velocities)] {
+                if let Some(value) = values.iter().find(|x| !x.is_finite()) {
                     return Err(RapierError::NotFinite {
                         robot: self.model.name().to_string(),
                         joint: joint.name.clone(),
                         what,
-                        value: convert::from_real(value),
+                        value: *value,
                         time: self.time,
                     });
                 }
@@ -245,13 +300,14 @@ impl RapierRobot {
     }
 
     /// Replaces every body's applied force and torque by the equal and opposite pairs
-    /// of the joint torques, at the current pose.
+    /// of the joint torques (and the wrench of a free-flyer's entries), at the current
+    /// pose.
     fn apply_torques(&mut self) {
         let any = self.tau.iter().any(|t| *t != 0.0);
         if !any && !self.forces_applied {
             return;
         }
-        let poses: Vec<Transform> = (1..=self.model.nv()).map(|i| self.rigid_body_pose(i)).collect();
+        let poses: Vec<Transform> = (1..=self.model.n_joints()).map(|i| self.rigid_body_pose(i)).collect();
         let bodies = &mut self.world.bodies;
         for h in &self.bodies {
             bodies[*h].reset_forces(false);
@@ -259,11 +315,25 @@ impl RapierRobot {
         }
         self.forces_applied = any;
         for (k, joint) in self.model.joints().iter().enumerate() {
-            let tau = self.tau[k];
+            let iv = self.model.idx_v(k);
+            let child = &poses[k];
+            if joint.kind == JointKind::FreeFlyer {
+                // Force and moment about the base frame's origin, in base axes.
+                let rotation = child.rotation;
+                let force = rotation * self.tau.fixed_rows::<3>(iv);
+                let origin = child.transform_point(&-self.coms[k]);
+                bodies[self.bodies[k]].add_force_at_point(
+                    convert::to_vector(&force),
+                    convert::to_vector(&origin),
+                    false,
+                );
+                bodies[self.bodies[k]].add_torque(convert::to_vector(&(rotation * self.tau.fixed_rows::<3>(iv + 3))), false);
+                continue;
+            }
+            let tau = self.tau[iv];
             if tau == 0.0 {
                 continue;
             }
-            let child = &poses[k];
             let axis = child.rotation * joint.axis.into_inner() * tau;
             let parent = self.model.parent(k + 1);
             match joint.kind {
@@ -274,7 +344,8 @@ impl RapierRobot {
                     }
                 }
                 JointKind::Prismatic | JointKind::Spherical | JointKind::FreeFlyer => {
-                    // Spherical and free-flyer joints are refused by `RapierRobot::new`.
+                    // Spherical joints are refused by `RapierRobot::new`, free-flyers
+                    // handled above.
                     bodies[self.bodies[k]].add_force(convert::to_vector(&axis), false);
                     if parent > 0 {
                         // The reaction acts through the same point, the child's centre of mass.
@@ -289,40 +360,82 @@ impl RapierRobot {
         }
     }
 
-    /// [rad or m] rapier's joint coordinates, model joint order.
+    /// The base pose `x_world_base` and its velocity `(v, ω)` in base axes of a free
+    /// root, as rapier has them.
+    fn root_state(&self) -> (Transform, (Vector3<f64>, Vector3<f64>)) {
+        let x_world_base = self.link_pose(1);
+        let v = convert::from_generalized(self.multibody().generalized_velocity());
+        let (linvel, angvel) = (v.fixed_rows::<3>(0).into_owned(), v.fixed_rows::<3>(3).into_owned());
+        let velocity = free_root::from_rapier_velocity(&x_world_base, &self.coms[0], &linvel, &angvel);
+        (x_world_base, velocity)
+    }
+
+    /// Rapier's configuration, `nq` entries in the model's layout: joint coordinates
+    /// [rad or m] and, for a free root, the base's `[x y z qx qy qz qw]` (`qw ≥ 0`).
     pub fn q(&self) -> DVector<f64> {
         let mb = self.multibody();
-        DVector::from_iterator(
-            self.links.len(),
-            self.links.iter().zip(self.model.joints()).map(|(&l, j)| {
+        let mut q = DVector::zeros(self.model.nq());
+        for (k, (&l, j)) in self.links.iter().zip(self.model.joints()).enumerate() {
+            let iq = self.model.idx_q(k);
+            if j.kind == JointKind::FreeFlyer {
+                q.rows_mut(iq, 7).copy_from_slice(&free_root::coordinates(&self.link_pose(1)));
+            } else {
                 let coords = mb.link(l).expect("built").joint().coords();
-                convert::from_real(coords[joint::coordinate_index(j.kind)])
-            }),
-        )
+                q[iq] = convert::from_real(coords[joint::coordinate_index(j.kind)]);
+            }
+        }
+        q
     }
 
-    /// [rad/s or m/s] rapier's generalized velocities, model joint order.
+    /// Rapier's generalized velocities, `nv` entries in the model's layout: [rad/s or
+    /// m/s] and, for a free root, the base's `[v ω]` in base axes.
     pub fn qd(&self) -> DVector<f64> {
         let v = convert::from_generalized(self.multibody().generalized_velocity());
-        DVector::from_iterator(self.dofs.len(), self.dofs.iter().map(|&d| v[d]))
+        let mut qd = self.scalar_entries(&v);
+        if self.free_root {
+            let (_, (lin, ang)) = self.root_state();
+            qd.fixed_rows_mut::<3>(0).copy_from(&lin);
+            qd.fixed_rows_mut::<3>(3).copy_from(&ang);
+        }
+        qd
     }
 
-    /// [rad/s² or m/s²] rapier's `generalized_acceleration`, model joint order: the
+    /// [rad/s² or m/s²] rapier's `generalized_acceleration` in the model's layout: the
     /// acceleration its last substep integrated, evaluated at the state that substep
     /// started from (with one substep per step: the state before the last
     /// [`Self::step`]). Rapier computes it semi-implicitly: its mass matrix carries
     /// `dt` times the derivative of the gyroscopic and Coriolis forces, which vanishes
-    /// at rest.
+    /// at rest. A free root's `[v̇ ω̇]` (base axes) is converted from rapier's world-frame
+    /// accelerations of the base's centre of mass with the current pose and velocity
+    /// (the state after the step: exact at rest, O(dt) otherwise).
     pub fn generalized_acceleration(&self) -> DVector<f64> {
         let a = convert::from_generalized(self.multibody().generalized_acceleration());
-        DVector::from_iterator(self.dofs.len(), self.dofs.iter().map(|&d| a[d]))
+        let mut qdd = self.scalar_entries(&a);
+        if self.free_root {
+            let (x_world_base, (v, w)) = self.root_state();
+            let (lin, ang) = (a.fixed_rows::<3>(0).into_owned(), a.fixed_rows::<3>(3).into_owned());
+            let (v_dot, w_dot) = free_root::from_rapier_acceleration(&x_world_base, &self.coms[0], (&v, &w), &lin, &ang);
+            qdd.fixed_rows_mut::<3>(0).copy_from(&v_dot);
+            qdd.fixed_rows_mut::<3>(3).copy_from(&w_dot);
+        }
+        qdd
     }
 
-    /// The pose `x_world_body` of body `i`'s frame (1 ≤ i ≤ nv; the model's body frame,
-    /// not rapier's centre-of-mass frame) as rapier has it.
+    /// The scalar joints' entries of rapier's generalized vector `x` in the model's
+    /// velocity layout (a free root's six left at zero).
+    fn scalar_entries(&self, x: &DVector<f64>) -> DVector<f64> {
+        let mut out = DVector::zeros(self.model.nv());
+        for (k, &dof) in self.dofs.iter().enumerate().skip(usize::from(self.free_root)) {
+            out[self.model.idx_v(k)] = x[dof];
+        }
+        out
+    }
+
+    /// The pose `x_world_body` of body `i`'s frame (the model's body frame, not
+    /// rapier's centre-of-mass frame) as rapier has it (1 ≤ i ≤ number of joints).
     ///
     /// # Panics
-    /// When `i` is 0 or larger than `nv`.
+    /// When `i` is 0 or larger than the number of joints.
     pub fn link_pose(&self, i: usize) -> Transform {
         self.rigid_body_pose(i) * Transform::from_translation(-self.coms[i - 1])
     }
