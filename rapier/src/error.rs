@@ -17,10 +17,10 @@ pub enum RapierError {
         /// The model's name.
         robot: String,
     },
-    /// A spherical or free-flyer joint: the rapier twin builds joints with one
-    /// degree of freedom.
+    /// A spherical joint, or a free-flyer that is not the root: the rapier twin builds
+    /// joints with one degree of freedom and a free root.
     #[error(
-        "robot `{robot}`: joint `{joint}` is a {kind} joint; the rapier twin compares joints with one degree of freedom only"
+        "robot `{robot}`: joint `{joint}` is a {kind} joint; the rapier twin builds joints with one degree of freedom and a free-flyer root only"
     )]
     NotScalar {
         /// The model's name.

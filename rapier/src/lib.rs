@@ -99,15 +99,19 @@
 pub mod collision;
 pub mod compare;
 pub mod contact;
+mod colliders;
 mod convert;
 mod error;
+mod fixed_body;
 mod free_root;
 mod joint;
 mod mass;
 mod options;
 mod robot;
+pub mod scene;
 pub mod world;
 
+pub use colliders::ROBOT_GROUP;
 pub use error::RapierError;
 pub use mass::{InertiaFloor, PRINCIPAL_MOMENT_FLOOR};
 pub use options::{RAPIER_DEFAULT_SUBSTEPS, RapierOptions};

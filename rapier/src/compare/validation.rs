@@ -203,6 +203,10 @@ pub fn validate_with(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<Validation, CompareError> {
     let model = dynamics.model().clone();
+    if let Some(joint) = model.joints().iter().find(|j| !j.kind.is_scalar()) {
+        let (robot, joint, kind) = (model.name().to_string(), joint.name.clone(), joint.kind.name());
+        return Err(CompareError::NotScalar { robot, joint, kind });
+    }
     let n = model.nv();
     if !(options.duration.is_finite() && options.duration > 0.0) {
         return Err(CompareError::BadTime { what: "the duration", value: options.duration });

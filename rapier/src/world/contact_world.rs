@@ -5,13 +5,12 @@ use lagrange::contact::ExternalBody;
 use lagrange::simulate::{SimState, Simulator};
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use parry3d::shape::SharedShape;
-use rapier3d::dynamics::{RigidBodyBuilder, RigidBodyHandle};
-use rapier3d::geometry::ColliderBuilder;
+use rapier3d::dynamics::RigidBodyHandle;
 use rapier3d::pipeline::PhysicsWorld;
 
 use super::{FreeBody, WorldError, WorldRobot};
 use crate::contact::{FreeShape, Ground, RobotDetector, WorldShape};
-use crate::convert::{from_matrix, from_pose, from_real, from_vector, to_pose, to_real, to_vector};
+use crate::convert::{from_matrix, from_pose, from_real, from_vector, to_real, to_vector};
 
 /// Robots and rapier rigid bodies stepped together ([module docs](super)).
 pub struct World {
@@ -108,11 +107,7 @@ impl World {
         x_world_shape: &Transform,
         surface: lagrange_cad::Surface,
     ) -> RigidBodyHandle {
-        let body = self.physics.insert_body(RigidBodyBuilder::fixed().pose(to_pose(x_world_shape)));
-        let collider =
-            ColliderBuilder::new(shape).friction(to_real(surface.friction)).restitution(to_real(surface.restitution));
-        self.physics.insert_collider(collider, Some(body));
-        body
+        crate::fixed_body::insert_fixed(&mut self.physics, shape, x_world_shape, surface)
     }
 
     /// Adds a dynamic body and returns its index (the one its contacts name,
@@ -133,17 +128,7 @@ impl World {
             robot.detector.add_free(free.clone())?;
         }
         let properties = body.shape.mass_properties(to_real(body.density));
-        let rigid = RigidBodyBuilder::dynamic()
-            .pose(to_pose(&body.x_world_body))
-            .linvel(to_vector(&body.linear_velocity))
-            .angvel(to_vector(&body.angular_velocity))
-            .can_sleep(false);
-        let handle = self.physics.insert_body(rigid);
-        let collider = ColliderBuilder::new(body.shape.clone())
-            .density(to_real(body.density))
-            .friction(to_real(body.surface.friction))
-            .restitution(to_real(body.surface.restitution));
-        self.physics.insert_collider(collider, Some(handle));
+        let handle = body.insert_into(&mut self.physics);
         let inertia = from_matrix(&properties.reconstruct_inertia_matrix());
         self.bodies.push(BodyRecord {
             handle,

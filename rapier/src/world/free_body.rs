@@ -5,7 +5,11 @@ use lagrange_cad::Surface;
 use nalgebra::Vector3;
 use parry3d::shape::SharedShape;
 
-use crate::convert::to_real;
+use rapier3d::dynamics::{RigidBodyBuilder, RigidBodyHandle};
+use rapier3d::geometry::ColliderBuilder;
+use rapier3d::pipeline::PhysicsWorld;
+
+use crate::convert::{to_pose, to_real, to_vector};
 
 /// A dynamic rapier body made of one shape of uniform density.
 ///
@@ -29,6 +33,23 @@ pub struct FreeBody {
 }
 
 impl FreeBody {
+    /// Inserts the body into `physics`: a dynamic rapier body that never sleeps, with
+    /// its shape as a collider of its density and surface. Returns its handle.
+    pub(crate) fn insert_into(&self, physics: &mut PhysicsWorld) -> RigidBodyHandle {
+        let rigid = RigidBodyBuilder::dynamic()
+            .pose(to_pose(&self.x_world_body))
+            .linvel(to_vector(&self.linear_velocity))
+            .angvel(to_vector(&self.angular_velocity))
+            .can_sleep(false);
+        let handle = physics.insert_body(rigid);
+        let collider = ColliderBuilder::new(self.shape.clone())
+            .density(to_real(self.density))
+            .friction(to_real(self.surface.friction))
+            .restitution(to_real(self.surface.restitution));
+        physics.insert_collider(collider, Some(handle));
+        handle
+    }
+
     /// A box of sides `sides` \[m\] and `density` \[kg/m³\], its centre and axes at
     /// `x_world_body`, at rest, with the default surface.
     pub fn cuboid(sides: Vector3<f64>, density: f64, x_world_body: Transform) -> Self {

@@ -1,0 +1,169 @@
+//! `free-float`: the Solo-12 floating in zero gravity, its base spinning and drifting,
+//! its joints driven by torques; the total momentum over [`DURATION`].
+//!
+//! From the crouch at the origin with the base velocity [`BASE_VELOCITY`] and
+//! [`BASE_ANGULAR_VELOCITY`] (base axes), every joint k is driven by
+//! τ_k(t) = [`AMPLITUDE`] sin(2π [`FREQUENCY`] t + k) (the same on both sides, at the
+//! start of each step). The joint torques are internal: the linear momentum and the
+//! angular momentum about the centre of mass are conserved. Compared every
+//! [`SAMPLE`]: both sides' momentum against its start value (ours conserved to the
+//! integrator's precision) and against each other.
+
+use lagrange::simulate::{Command, Integrator, SimState, Simulator};
+use lagrange::{CentroidalMomentum, Model};
+use nalgebra::{DVector, Vector3};
+
+use super::twin::twin;
+use super::{Check, SceneError, SceneReport, momentum, solo};
+use crate::collision::MeshMode;
+use crate::compare::comparison_model;
+use crate::contact::RobotDetector;
+use crate::world::World;
+
+/// \[s\] the step of both sides.
+pub const DT: f64 = 1e-3;
+/// \[s\] simulated time.
+pub const DURATION: f64 = 1.0;
+/// \[s\] the momentum is compared at this interval.
+pub const SAMPLE: f64 = 0.1;
+/// [N m] amplitude of the joint torques.
+pub const AMPLITUDE: f64 = 0.05;
+/// \[Hz\] their frequency.
+pub const FREQUENCY: f64 = 2.0;
+/// \[m/s\] the base's initial velocity, base axes.
+pub const BASE_VELOCITY: [f64; 3] = [0.2, -0.1, 0.05];
+/// \[rad/s\] the base's initial angular velocity, base axes.
+pub const BASE_ANGULAR_VELOCITY: [f64; 3] = [0.5, -0.3, 1.0];
+/// Our momentum's largest change over the run, relative to its size at the start:
+/// RK4's error per step at dt = 1e-3 s and these speeds is far below it, so what is
+/// left is the `f64` round-off of the recursive algorithms over 1000 steps.
+pub const OURS_DRIFT_TOLERANCE: f64 = 1e-9;
+/// The largest difference between rapier's momentum and ours, relative to the size at
+/// the start: rapier's state is `f32` (1.2e-7 relative per operation, its bodies'
+/// velocities summed over 13 bodies and 1000 steps), and its semi-implicit Euler with the
+/// Coriolis and gyroscopic terms linearized over each substep does not conserve
+/// momentum exactly: O(dt |q̇|) per unit time, here dt × 1 rad/s = 1e-3.
+pub const AGREEMENT_TOLERANCE: f64 = 1e-3;
+
+/// The integrator of our side (no contact here: a fourth-order one conserves what it
+/// should to round-off).
+const INTEGRATOR: Integrator = Integrator::Rk4;
+
+/// The joint torques at time `t` \[s\] (zero on the free-flyer).
+fn torques(model: &Model, t: f64) -> DVector<f64> {
+    DVector::from_fn(model.nv(), |v, _| match model.scalar_q_index(v) {
+        Some(_) => AMPLITUDE * (2.0 * std::f64::consts::PI * FREQUENCY * t + v as f64).sin(),
+        None => 0.0,
+    })
+}
+
+/// Runs the scene on both sides.
+pub fn run() -> Result<SceneReport, SceneError> {
+    let description = solo::load()?;
+    let model = comparison_model(description.model()).with_gravity(Vector3::zeros());
+    let q0 = solo::crouch(&description, 0.0);
+    let mut qd0 = DVector::zeros(model.nv());
+    qd0.fixed_rows_mut::<3>(0).copy_from_slice(&BASE_VELOCITY);
+    qd0.fixed_rows_mut::<3>(3).copy_from_slice(&BASE_ANGULAR_VELOCITY);
+
+    let mut world = World::new(DT, Vector3::zeros())?;
+    let simulator = Simulator::new(model.clone(), INTEGRATOR, DT)?;
+    let detector = RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull)?;
+    world.add_robot(simulator, SimState::new(q0.clone(), qd0.clone()), detector)?;
+    let mut robot = twin(&description, &model, DT, &q0, &qd0)?;
+
+    let h0 = momentum::ours(&model, &q0, &qd0);
+    let h0_rapier = momentum::rapier(&robot);
+    let (scale_linear, scale_angular) = (h0.linear.norm(), h0.angular.norm());
+    let relative = |a: &CentroidalMomentum, b: &CentroidalMomentum| {
+        ((a.linear - b.linear).norm() / scale_linear, (a.angular - b.angular).norm() / scale_angular)
+    };
+    let mut worst = Worst::default();
+    worst.record(&relative(&h0_rapier, &h0), &(0.0, 0.0), &(0.0, 0.0));
+    let steps = (DURATION / DT).round() as usize;
+    let every = (SAMPLE / DT).round() as usize;
+    for step in 1..=steps {
+        let tau = torques(&model, (step - 1) as f64 * DT);
+        let ours = world.robot_mut(0).expect("added");
+        let commands: Vec<Command> = tau.iter().map(|t| Command::Torque(*t)).collect();
+        ours.simulator_mut().set_commands(&commands)?;
+        world.step()?;
+        robot.set_torques(&tau)?;
+        robot.step()?;
+        if step % every == 0 {
+            let state = world.robots()[0].state();
+            let h_ours = momentum::ours(&model, &state.q, &state.qd);
+            let h_rapier = momentum::rapier(&robot);
+            worst.record(&relative(&h_rapier, &h_ours), &relative(&h_ours, &h0), &relative(&h_rapier, &h0_rapier));
+        }
+    }
+    let checks = vec![
+        Check {
+            quantity: "linear momentum: our largest change / |p₀|".into(),
+            unit: "1",
+            ours: worst.ours_drift.0,
+            rapier: worst.rapier_drift.0,
+            error: worst.ours_drift.0,
+            tolerance: OURS_DRIFT_TOLERANCE,
+            judged: "ours (rapier's shown); f64 round-off",
+        },
+        Check {
+            quantity: "angular momentum about the centre of mass: our largest change / |L₀|".into(),
+            unit: "1",
+            ours: worst.ours_drift.1,
+            rapier: worst.rapier_drift.1,
+            error: worst.ours_drift.1,
+            tolerance: OURS_DRIFT_TOLERANCE,
+            judged: "ours (rapier's shown); f64 round-off",
+        },
+        Check {
+            quantity: format!("linear momentum, |p₀| = {scale_linear:.4} kg m/s: largest |p_rapier − p_ours| / |p₀|"),
+            unit: "1",
+            ours: scale_linear,
+            rapier: h0_rapier.linear.norm(),
+            error: worst.difference.0,
+            tolerance: AGREEMENT_TOLERANCE,
+            judged: "over the samples; f32 and rapier's linearized velocity terms, O(dt |q̇|)",
+        },
+        Check {
+            quantity: format!(
+                "angular momentum, |L₀| = {scale_angular:.4} kg m²/s: largest |L_rapier − L_ours| / |L₀|"
+            ),
+            unit: "1",
+            ours: scale_angular,
+            rapier: h0_rapier.angular.norm(),
+            error: worst.difference.1,
+            tolerance: AGREEMENT_TOLERANCE,
+            judged: "over the samples; f32 and rapier's linearized velocity terms, O(dt |q̇|)",
+        },
+    ];
+    Ok(SceneReport {
+        scene: "free-float",
+        setup: format!(
+            "Solo-12 floating in zero gravity from its crouch, base v = {BASE_VELOCITY:?} m/s, ω = {BASE_ANGULAR_VELOCITY:?} rad/s \
+             (base axes), joint torques {AMPLITUDE} sin(2π {FREQUENCY} t + k) N m; {DURATION} s at dt = {DT} s \
+             (ours: RK4; rapier: 4 substeps), momentum every {SAMPLE} s"
+        ),
+        checks,
+    })
+}
+
+/// The largest relative differences seen: (linear, angular).
+#[derive(Default)]
+struct Worst {
+    /// Rapier against ours.
+    difference: (f64, f64),
+    /// Ours against our start.
+    ours_drift: (f64, f64),
+    /// Rapier's against its start.
+    rapier_drift: (f64, f64),
+}
+
+impl Worst {
+    fn record(&mut self, difference: &(f64, f64), ours: &(f64, f64), rapier: &(f64, f64)) {
+        let max = |a: &mut (f64, f64), b: &(f64, f64)| *a = (a.0.max(b.0), a.1.max(b.1));
+        max(&mut self.difference, difference);
+        max(&mut self.ours_drift, ours);
+        max(&mut self.rapier_drift, rapier);
+    }
+}
