@@ -122,6 +122,9 @@ impl RapierRobot {
                     .insert_multibody_joint(handles[parent], body, data)
                     .ok_or_else(|| RapierError::JointRefused { joint: joint.name.clone() })?;
             }
+            // Rapier computes the mass properties at its first step; now, so that they
+            // can be read before it.
+            world.bodies[body].recompute_mass_properties_from_colliders(&world.colliders);
             handles.push(body);
             coms.push(com);
         }
@@ -438,6 +441,19 @@ impl RapierRobot {
     /// When `i` is 0 or larger than the number of joints.
     pub fn link_pose(&self, i: usize) -> Transform {
         self.rigid_body_pose(i) * Transform::from_translation(-self.coms[i - 1])
+    }
+
+    /// Body `i`'s velocity as rapier's multibody has it (its body Jacobian times the
+    /// generalized velocities; the rigid body's own `linvel` lags by a substep):
+    /// \[m/s\] of its centre of mass and \[rad/s\], world axes (1 ≤ i ≤ number of joints).
+    ///
+    /// # Panics
+    /// When `i` is 0 or larger than the number of joints.
+    pub fn body_velocity(&self, i: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let mb = self.multibody();
+        let twist = mb.body_jacobian(self.links[i - 1]) * mb.generalized_velocity();
+        let twist = twist.map(convert::from_real);
+        (Vector3::new(twist[0], twist[1], twist[2]), Vector3::new(twist[3], twist[4], twist[5]))
     }
 
     /// The pose of body `i`'s rigid body (at its centre of mass) in the world.

@@ -16,13 +16,13 @@ pub fn unit_acceleration_torques(model: &Model, q: &DVector<f64>) -> Result<DVec
     Ok(crba(model, &mut data, q).diagonal())
 }
 
-/// `tau` [N m or N] clamped to the joints' effort limits, as Lagrange's simulator
+/// `tau` [N m or N, `nv` entries] clamped to the effort limit of each entry's joint, as Lagrange's simulator
 /// applies them (rapier is given the clamped values).
 pub fn saturated(model: &Model, tau: &DVector<f64>) -> Result<DVector<f64>, CompareError> {
     if tau.len() != model.nv() {
         return Err(CompareError::Size { what: "the torques", got: tau.len(), expected: model.nv() });
     }
     // The model builder accepts only finite effort limits > 0, so the clamp cannot panic.
-    let clamped = tau.iter().zip(model.joints()).map(|(t, j)| j.effort_limit.map_or(*t, |l| t.clamp(-l, l)));
+    let clamped = tau.iter().enumerate().map(|(v, t)| model.dof_joint(v).effort_limit.map_or(*t, |l| t.clamp(-l, l)));
     Ok(DVector::from_iterator(model.nv(), clamped))
 }

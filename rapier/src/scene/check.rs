@@ -49,6 +49,8 @@ pub struct SceneReport {
     pub setup: String,
     /// The compared quantities.
     pub checks: Vec<Check>,
+    /// What was measured and is shown but not judged.
+    pub notes: Vec<String>,
 }
 
 impl SceneReport {

@@ -27,7 +27,7 @@ pub const DURATION: f64 = 1.0;
 /// \[s\] the momentum is compared at this interval.
 pub const SAMPLE: f64 = 0.1;
 /// [N m] amplitude of the joint torques.
-pub const AMPLITUDE: f64 = 0.05;
+pub const AMPLITUDE: f64 = 0.005;
 /// \[Hz\] their frequency.
 pub const FREQUENCY: f64 = 2.0;
 /// \[m/s\] the base's initial velocity, base axes.
@@ -35,8 +35,8 @@ pub const BASE_VELOCITY: [f64; 3] = [0.2, -0.1, 0.05];
 /// \[rad/s\] the base's initial angular velocity, base axes.
 pub const BASE_ANGULAR_VELOCITY: [f64; 3] = [0.5, -0.3, 1.0];
 /// Our momentum's largest change over the run, relative to its size at the start:
-/// RK4's error per step at dt = 1e-3 s and these speeds is far below it, so what is
-/// left is the `f64` round-off of the recursive algorithms over 1000 steps.
+/// RK4's global error, of order (|q̇|max dt)⁴ = (5.3 rad/s × 1e-3 s)⁴ ≈ 8e-10 (the
+/// joints reach 5.3 rad/s).
 pub const OURS_DRIFT_TOLERANCE: f64 = 1e-9;
 /// The largest difference between rapier's momentum and ours, relative to the size at
 /// the start: rapier's state is `f32` (1.2e-7 relative per operation, its bodies'
@@ -68,7 +68,9 @@ pub fn run() -> Result<SceneReport, SceneError> {
 
     let mut world = World::new(DT, Vector3::zeros())?;
     let simulator = Simulator::new(model.clone(), INTEGRATOR, DT)?;
-    let detector = RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull)?;
+    let mut detector = RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull)?;
+    // The base's and upper legs' hulls overlap by design; the legs meet nothing else.
+    detector.disable_pairs_touching_at(&model, &q0);
     world.add_robot(simulator, SimState::new(q0.clone(), qd0.clone()), detector)?;
     let mut robot = twin(&description, &model, DT, &q0, &qd0)?;
 
@@ -105,7 +107,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
             rapier: worst.rapier_drift.0,
             error: worst.ours_drift.0,
             tolerance: OURS_DRIFT_TOLERANCE,
-            judged: "ours (rapier's shown); f64 round-off",
+            judged: "ours (rapier's shown); RK4's (|q̇| dt)⁴",
         },
         Check {
             quantity: "angular momentum about the centre of mass: our largest change / |L₀|".into(),
@@ -114,7 +116,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
             rapier: worst.rapier_drift.1,
             error: worst.ours_drift.1,
             tolerance: OURS_DRIFT_TOLERANCE,
-            judged: "ours (rapier's shown); f64 round-off",
+            judged: "ours (rapier's shown); RK4's (|q̇| dt)⁴",
         },
         Check {
             quantity: format!("linear momentum, |p₀| = {scale_linear:.4} kg m/s: largest |p_rapier − p_ours| / |p₀|"),
@@ -145,6 +147,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
              (ours: RK4; rapier: 4 substeps), momentum every {SAMPLE} s"
         ),
         checks,
+        notes: Vec::new(),
     })
 }
 

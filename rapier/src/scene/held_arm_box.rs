@@ -23,6 +23,8 @@ use crate::world::{FreeBody, World};
 pub const DT: f64 = 1e-3;
 /// \[s\] simulated time before the comparison.
 pub const DURATION: f64 = 2.0;
+/// \[s\] the holding torques are averaged over the run's last `WINDOW`.
+pub const WINDOW: f64 = 0.5;
 /// [N m/rad] PD stiffness of both joints.
 pub const KP: f64 = 1000.0;
 /// [N m s/rad] PD damping of both joints.
@@ -86,24 +88,32 @@ pub fn run() -> Result<SceneReport, SceneError> {
     let box_handle = body.insert_into(robot.world_mut());
 
     let steps = (DURATION / DT).round() as usize;
-    for _ in 0..steps {
+    let window = steps - (WINDOW / DT).round() as usize;
+    let (mut samples_ours, mut samples_rapier) = (Vec::new(), Vec::new());
+    for step in 0..steps {
+        let (simulator, state) = world.robot_mut(0).expect("added").parts_mut();
+        simulator.evaluate(state);
+        let tau_ours = simulator.applied_torque().clone();
         world.step()?;
         let tau = pd.torques(&model, &robot.q(), &robot.qd())?;
         robot.set_torques(&tau)?;
         robot.step()?;
+        if step >= window {
+            samples_ours.push(tau_ours);
+            samples_rapier.push(tau);
+        }
     }
-    let ours = world.robot_mut(0).expect("added");
-    let (simulator, state) = ours.parts_mut();
-    simulator.evaluate(state);
-    let tau_ours = simulator.applied_torque().clone();
-    let tau_rapier = pd.torques(&model, &robot.q(), &robot.qd())?;
+    let (tau_ours, spread_ours) = mean_and_spread(&samples_ours);
+    let (tau_rapier, spread_rapier) = mean_and_spread(&samples_rapier);
     let box_ours = world.body_pose(0).expect("added");
+    let box_speed_ours = world.body_velocity(0).expect("added").0.norm();
+    let box_speed_rapier = crate::convert::from_vector(robot.world().bodies[box_handle].linvel()).norm();
     let box_rapier = crate::convert::from_pose(robot.world().bodies[box_handle].position());
 
     let mut checks = Vec::new();
     for (k, name) in ["shoulder", "elbow"].iter().enumerate() {
         checks.push(Check::difference(
-            format!("holding torque, {name}"),
+            format!("holding torque, {name}: mean over the last {WINDOW} s"),
             "N m",
             tau_ours[k],
             tau_rapier[k],
@@ -139,5 +149,18 @@ pub fn run() -> Result<SceneReport, SceneError> {
              a 0.1 m box of 1 kg dropped on its forearm; {DURATION} s at dt = {DT} s (rapier: 4 substeps)"
         ),
         checks,
+        notes: vec![format!(
+            "largest deviation of the holding torques from their mean over the last {WINDOW} s: ours [{:.3}, {:.3}] N m, \
+             rapier [{:.3}, {:.3}] N m (ours chatters: the arm and the box exchange impulses in a 3-step cycle)",
+            spread_ours[0], spread_ours[1], spread_rapier[0], spread_rapier[1]
+        ), format!("the box's speed at the end: ours {box_speed_ours:.2e} m/s, rapier {box_speed_rapier:.2e} m/s")],
     })
+}
+
+/// [N m] the mean of `samples` and the largest deviation from it, per joint.
+fn mean_and_spread(samples: &[DVector<f64>]) -> (DVector<f64>, DVector<f64>) {
+    let n = samples.len() as f64;
+    let mean = samples.iter().fold(DVector::zeros(2), |m, s| m + s) / n;
+    let spread = samples.iter().fold(DVector::zeros(2), |m: DVector<f64>, s| m.zip_map(&(s - &mean), |a, d| a.max(d.abs())));
+    (mean, spread)
 }

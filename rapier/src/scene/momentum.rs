@@ -12,8 +12,8 @@ pub(crate) fn ours(model: &Model, q: &DVector<f64>, qd: &DVector<f64>) -> Centro
     centroidal_momentum(model, &mut Data::new(model), q, qd)
 }
 
-/// Rapier's momentum of the twin's moving bodies, from its own state and mass
-/// properties: Σ m v_com and Σ (I_world ω + m (c − c_g) × v_com) about the centre of
+/// Rapier's momentum of the twin's moving bodies, from its own state
+/// ([`RapierRobot::body_velocity`]) and mass properties: Σ m v_com and Σ (I_world ω + m (c − c_g) × v_com) about the centre of
 /// mass c_g, world axes, in \[kg m/s\] and [kg m²/s].
 pub(crate) fn rapier(robot: &RapierRobot) -> CentroidalMomentum {
     let bodies = &robot.world().bodies;
@@ -24,7 +24,8 @@ pub(crate) fn rapier(robot: &RapierRobot) -> CentroidalMomentum {
             let rotation = crate::convert::from_pose(body.position()).rotation;
             let inertia = rotation * from_matrix(&body.mass_properties().local_mprops.reconstruct_inertia_matrix()) * rotation.transpose();
             let com = from_vector(body.center_of_mass());
-            (mass, com, from_vector(body.linvel()), inertia * from_vector(body.angvel()))
+            let (v, w) = robot.body_velocity(i);
+            (mass, com, v, inertia * w)
         })
         .collect();
     let total: f64 = parts.iter().map(|p| p.0).sum();

@@ -108,5 +108,6 @@ pub fn run() -> Result<SceneReport, SceneError> {
              (rapier: 4 substeps)"
         ),
         checks,
+        notes: Vec::new(),
     })
 }
