@@ -72,7 +72,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
     // The base's and upper legs' hulls overlap by design; the legs meet nothing else.
     detector.disable_pairs_touching_at(&model, &q0);
     world.add_robot(simulator, SimState::new(q0.clone(), qd0.clone()), detector)?;
-    let mut robot = twin(&description, &model, DT, &q0, &qd0)?;
+    let (mut robot, _) = twin(&description, &model, DT, &q0, &qd0)?;
 
     let h0 = momentum::ours(&model, &q0, &qd0);
     let h0_rapier = momentum::rapier(&robot);

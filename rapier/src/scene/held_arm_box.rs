@@ -36,7 +36,15 @@ pub const KD: f64 = 20.0;
 /// times its lever arm, so a difference comes from where the box rests along x. The
 /// box lands flat and does not slide; what moves it is each solver's contact impulse
 /// in the first milliseconds (our velocity-level solve, rapier's soft contact). 1 mm
-/// of lever arm is 0.01 N m; rapier's `f32` state adds ~1e-6 relative.
+/// of lever arm is 0.01 N m; rapier's `f32` state adds ~1e-6 relative. The same
+/// bound holds each side's torque against the statics of its own rest pose.
+///
+/// Measured: ours matches its statics to 3e-4 N m (the mean of a chatter, see the
+/// notes); rapier's torques fall short of its own statics by 0.022 N m at both joints
+/// (a pure moment about y: the box rests, yet rapier's multibody does not carry all of
+/// its moment), 0.018 / 0.022 / 0.034 N m with 1 / 4 / 16 substeps at dt = 1e-3 s and
+/// changing sign with the forearm's tilt — a rapier deviation this scene reports
+/// rather than hides, so its torque rows fail.
 pub const TORQUE_TOLERANCE: f64 = 0.01;
 /// \[m\] the box's rest position may differ by this much (each component): rapier's
 /// soft contact rests with a penetration of up to its allowed linear error (1 mm,
@@ -84,7 +92,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
     world.add_body(body.clone())?;
 
     // Rapier's: the twin with colliders, the same box, rapier's contact.
-    let mut robot = twin(&description, &model, DT, &q0, &qd0)?;
+    let (mut robot, _) = twin(&description, &model, DT, &q0, &qd0)?;
     let box_handle = body.insert_into(robot.world_mut());
 
     let steps = (DURATION / DT).round() as usize;
@@ -110,6 +118,9 @@ pub fn run() -> Result<SceneReport, SceneError> {
     let box_speed_rapier = crate::convert::from_vector(robot.world().bodies[box_handle].linvel()).norm();
     let box_rapier = crate::convert::from_pose(robot.world().bodies[box_handle].position());
 
+    let statics_ours = statics(&model, &world.robots()[0].state().q, &box_ours.translation, world.body_mass(0).expect("added"));
+    let box_mass_rapier = crate::convert::from_real(robot.world().bodies[box_handle].mass());
+    let statics_rapier = statics(&model, &robot.q(), &box_rapier.translation, box_mass_rapier);
     let mut checks = Vec::new();
     for (k, name) in ["shoulder", "elbow"].iter().enumerate() {
         checks.push(Check::difference(
@@ -120,6 +131,19 @@ pub fn run() -> Result<SceneReport, SceneError> {
             TORQUE_TOLERANCE,
             "|Δτ|; the box's weight times 1 mm of lever arm",
         ));
+    }
+    for (side, tau, statics) in [("ours", &tau_ours, &statics_ours), ("rapier", &tau_rapier, &statics_rapier)] {
+        for (k, name) in ["shoulder", "elbow"].iter().enumerate() {
+            checks.push(Check {
+                quantity: format!("{side}: holding torque − statics (arm's gravity + box's weight × lever), {name}"),
+                unit: "N m",
+                ours: tau_ours[k] - statics_ours[k],
+                rapier: tau_rapier[k] - statics_rapier[k],
+                error: (tau[k] - statics[k]).abs(),
+                tolerance: TORQUE_TOLERANCE,
+                judged: "|residual| of this side, against the statics of its own pose",
+            });
+        }
     }
     for (axis, name) in ["x", "y", "z"].iter().enumerate() {
         checks.push(Check::difference(
@@ -155,6 +179,23 @@ pub fn run() -> Result<SceneReport, SceneError> {
             spread_ours[0], spread_ours[1], spread_rapier[0], spread_rapier[1]
         ), format!("the box's speed at the end: ours {box_speed_ours:.2e} m/s, rapier {box_speed_rapier:.2e} m/s")],
     })
+}
+
+/// [N m] the torques that hold the arm at `q` with the box of `mass` \[kg\] resting
+/// with its centre at `box_centre` \[m, world\]: the arm's gravity torques (RNEA at
+/// rest) plus the box's weight times its lever about each joint's axis (both hinges
+/// are about y and gravity is along −z, so the lever is the box centre's x minus the
+/// joint's).
+fn statics(model: &lagrange::Model, q: &DVector<f64>, box_centre: &Vector3<f64>, mass: f64) -> DVector<f64> {
+    let mut data = lagrange::Data::new(model);
+    let zero = DVector::zeros(model.nv());
+    let mut tau = lagrange::rnea(model, &mut data, q, &zero, &zero).clone();
+    lagrange::forward_kinematics(model, &mut data, q);
+    let weight = -model.gravity().z * mass;
+    for k in 0..model.nv() {
+        tau[k] -= weight * (box_centre.x - data.x_world_body[k + 1].translation.x);
+    }
+    tau
 }
 
 /// [N m] the mean of `samples` and the largest deviation from it, per joint.

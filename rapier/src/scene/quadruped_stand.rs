@@ -33,15 +33,30 @@ pub const KD: f64 = 0.1;
 /// \[m\] the base heights may differ by this much.
 ///
 /// Rapier's soft contact settles each foot with a penetration of up to its allowed
-/// linear error (1 mm, `normalized_allowed_linear_error` × length unit); ours within
-/// the core's 0.1 mm slop. The legs' PD sag under the weight is the same model on both
-/// sides, so the heights differ by rapier's penetration.
+/// linear error (1 mm, `normalized_allowed_linear_error` × length unit; 0.76 mm seen),
+/// ours within the core's 0.1 mm slop (0.08 mm seen). The second millimetre is the feet's
+/// slide while the soft legs (kp 5 N m/rad) take the load at the landing: our friction is
+/// an exact Coulomb cone solved at velocity level once per step, rapier's a soft
+/// constraint solved per substep, so the feet end up to 1.6 mm apart horizontally (the
+/// scene's note) and the crouched legs turn a foot's slide into about as much height.
 pub const HEIGHT_TOLERANCE: f64 = 2e-3;
 /// \[rad\] the base orientations may differ by this much (the angle of R_oursᵀ R_rapier):
 /// a 1 mm difference between a front and a hind foot's penetration over the 0.38 m
 /// between them tilts the base by 2.6e-3 rad; the yaw is free on both sides and only
 /// friction holds it.
 pub const ANGLE_TOLERANCE: f64 = 1e-2;
+
+/// \[m\] the largest horizontal distance between a leaf body's origin at `a` and at `b`
+/// (the lower legs, which carry the feet).
+fn feet_apart(model: &lagrange::Model, a: &DVector<f64>, b: &DVector<f64>) -> f64 {
+    let (mut da, mut db) = (lagrange::Data::new(model), lagrange::Data::new(model));
+    lagrange::forward_kinematics(model, &mut da, a);
+    lagrange::forward_kinematics(model, &mut db, b);
+    (1..model.n_bodies())
+        .filter(|&i| model.subtree_end(i) == i + 1)
+        .map(|i| (da.x_world_body[i].translation - db.x_world_body[i].translation).xy().norm())
+        .fold(0.0, f64::max)
+}
 
 /// Runs the scene on both sides.
 pub fn run() -> Result<SceneReport, SceneError> {
@@ -60,7 +75,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
     detector.disable_pairs_touching_at(&model, &q0);
     world.add_robot(simulator, SimState::new(q0.clone(), qd0.clone()), detector)?;
 
-    let mut robot = twin(&description, &model, DT, &q0, &qd0)?;
+    let (mut robot, colliders) = twin(&description, &model, DT, &q0, &qd0)?;
     add_ground(&mut robot, &ground);
 
     let steps = (DURATION / DT).round() as usize;
@@ -71,6 +86,11 @@ pub fn run() -> Result<SceneReport, SceneError> {
         robot.step()?;
     }
     let q_ours = world.robots()[0].state().q.clone();
+    let depth_ours = world.robots()[0].contacts().iter().map(|c| -c.contact.distance).fold(0.0, f64::max);
+    let lowest = colliders
+        .iter()
+        .map(|h| crate::convert::from_real(robot.world().colliders[*h].compute_aabb().mins.z))
+        .fold(f64::INFINITY, f64::min);
     let q_rapier = robot.q();
     let base_ours = free_root::base_pose(&q_ours.as_slice()[..7]);
     let base_rapier = free_root::base_pose(&q_rapier.as_slice()[..7]);
@@ -108,6 +128,17 @@ pub fn run() -> Result<SceneReport, SceneError> {
              (rapier: 4 substeps)"
         ),
         checks,
-        notes: Vec::new(),
+        notes: vec![
+            format!(
+                "deepest foot penetration at the end: ours {:.2} mm (the core's contacts), rapier {:.2} mm (the lowest point of its colliders)",
+                depth_ours * 1e3,
+                -lowest * 1e3
+            ),
+            format!(
+                "the lower legs' frames (the feet's bodies) are up to {:.2} mm apart horizontally between the two sides: \
+                 the feet slid differently while the legs took the load",
+                feet_apart(&model, &q_ours, &q_rapier) * 1e3
+            ),
+        ],
     })
 }

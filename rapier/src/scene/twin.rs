@@ -4,6 +4,7 @@ use lagrange::{Model, Transform};
 use lagrange_cad::Description;
 use nalgebra::{DVector, Vector3};
 use parry3d::shape::SharedShape;
+use rapier3d::geometry::ColliderHandle;
 
 use super::SceneError;
 use crate::collision::{MeshMode, body_shapes};
@@ -14,19 +15,19 @@ use crate::{RapierOptions, RapierRobot};
 /// The twin of `model` (the comparison model of `description`) stepping by `dt` \[s\]
 /// with rapier's default 4 substeps (as [`crate::world::World`] steps rapier), with
 /// `description`'s collision shapes as colliders (convex hulls of meshes, as our
-/// detector takes them), at (`q`, `qd`).
+/// detector takes them), at (`q`, `qd`); and its colliders.
 pub(crate) fn twin(
     description: &Description,
     model: &Model,
     dt: f64,
     q: &DVector<f64>,
     qd: &DVector<f64>,
-) -> Result<RapierRobot, SceneError> {
+) -> Result<(RapierRobot, Vec<ColliderHandle>), SceneError> {
     let mut robot = RapierRobot::new(model, RapierOptions::with_dt(dt))?;
     let shapes = body_shapes(&description.robot, &description.collision, MeshMode::ConvexHull)?;
-    robot.attach_colliders(&shapes);
+    let colliders = robot.attach_colliders(&shapes);
     robot.set_state(q, qd)?;
-    Ok(robot)
+    Ok((robot, colliders))
 }
 
 /// Adds `ground` to the twin's world as [`crate::world::World::set_ground`] makes it:
