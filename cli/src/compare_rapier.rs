@@ -36,6 +36,12 @@ pub struct CompareRapierArgs {
     /// Draw the convergence study, the trajectory differences and the energy drift here.
     #[arg(long)]
     pub plot: Option<PathBuf>,
+    /// Instead of a model, a scene with contact or a floating base built on both sides:
+    /// `held-arm-box` (PD-held arm, box on it: holding torques, box rest pose),
+    /// `quadruped-stand` (Solo-12 under PD: base height and orientation after 2 s) or
+    /// `free-float` (Solo-12 in zero gravity: momentum). Exit status 1 when a check fails.
+    #[arg(long, value_name = "NAME", value_parser = crate::compare_scene::parse_scene, conflicts_with_all = ["model", "torques", "plot"])]
+    pub scene: Option<lagrange_rapier::scene::Scene>,
 }
 
 /// What went wrong in `compare-rapier`.

@@ -4,6 +4,7 @@ mod check;
 mod command_spec;
 mod compare_plot;
 mod compare_rapier;
+mod compare_scene;
 mod convert;
 mod eval;
 mod font;
@@ -110,16 +111,32 @@ enum Command {
     /// poses (dt = 1e-4 s), q̈ in motion as dt shrinks, 1 s trajectories under gravity
     /// (and --torques) with a convergence study from 1/240 s to 1/7680 s and the energy
     /// drift of each simulator. Exit status 1 when the at-rest q̈ differ by more than
-    /// 1e-3 (relative) or the fitted convergence order is below 0.8.
+    /// 1e-3 (relative) or the fitted convergence order is below 0.8. With --scene NAME
+    /// instead of a model: a scene with contact or a floating base on both sides.
     CompareRapier {
         /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`
-        /// (a built-in robot such as `builtin:puma560`).
-        model: PathBuf,
+        /// (a built-in robot such as `builtin:puma560`); not with --scene.
+        #[arg(required_unless_present = "scene")]
+        model: Option<PathBuf>,
         #[command(flatten)]
         args: compare_rapier::CompareRapierArgs,
         #[command(flatten)]
         load: source::LoadArgs,
     },
+}
+
+/// `compare-rapier`: the scene of `--scene`, or the model comparison of MODEL (clap
+/// requires one of them).
+fn compare_rapier_or_scene(
+    model: Option<&std::path::Path>,
+    args: &compare_rapier::CompareRapierArgs,
+    load: &source::LoadArgs,
+) -> Result<bool, String> {
+    match (args.scene, model) {
+        (Some(scene), _) => compare_scene::run(scene, args.json).map_err(|e| e.to_string()),
+        (None, Some(model)) => compare_rapier::run(model, args, load).map_err(|e| e.to_string()),
+        (None, None) => Err("give a MODEL or --scene NAME".to_string()),
+    }
 }
 
 fn main() -> ExitCode {
@@ -137,7 +154,7 @@ fn main() -> ExitCode {
             Err(error) => Err(error.to_string()),
         },
         Command::Convert { model, args, load } => convert::run(&model, &args, &load).map_err(|e| e.to_string()),
-        Command::CompareRapier { model, args, load } => match compare_rapier::run(&model, &args, &load) {
+        Command::CompareRapier { model, args, load } => match compare_rapier_or_scene(model.as_deref(), &args, &load) {
             Ok(true) => Ok(()),
             // The report says why; no error message.
             Ok(false) => return ExitCode::FAILURE,

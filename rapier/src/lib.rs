@@ -26,6 +26,10 @@
 //! # Ok::<(), lagrange_rapier::RapierError>(())
 //! ```
 //!
+//! [`RapierRobot::attach_colliders`] puts those shapes on the twin's links, and
+//! [`scene`] builds scenes with contact and floating bases on both sides
+//! (`lagrange compare-rapier --scene NAME`).
+//!
 //! [`collision`] turns a robot's collision geometry into parry3d shapes on the model's
 //! bodies, with the body pairs to test; [`contact`] finds a robot's contacts with them
 //! (the core's [`lagrange::contact::ContactDetector`]); [`world`] steps robots and
@@ -36,6 +40,7 @@
 //! | Lagrange | rapier |
 //! |---|---|
 //! | body 0 (the world, and what is welded to it) | a fixed rigid body at the origin, the multibody's root |
+//! | a free-flyer root joint (a floating base) | the base's dynamic rigid body as the multibody's root: rapier's free root, its 6 DoFs first; our `[x y z qx qy qz qw]` and `[v ω]` (base axes, of the base frame's origin) as its pose at the base's centre of mass and its world-frame velocities of that centre |
 //! | moving body `i` | a dynamic rigid body whose frame is body `i`'s frame moved to its centre of mass (same axes); mass and principal moments as its mass properties, the principal axes as their frame; no collider, never asleep, no damping |
 //! | revolute / continuous / prismatic joint `k` | a multibody joint free about / along the x axis of two anchor frames, both with x along the joint axis: `local_frame1` = the joint's placement seen from the parent's centre of mass, `local_frame2` = the child's body frame seen from its own |
 //! | `q[k]`, `qd[k]` | the joint's coordinate (`coords()[3]` revolute, `[0]` prismatic) and its generalized velocity: the same numbers, same zero, same sign |
@@ -96,10 +101,10 @@
 
 #![warn(missing_docs)]
 
+mod colliders;
 pub mod collision;
 pub mod compare;
 pub mod contact;
-mod colliders;
 mod convert;
 mod error;
 mod fixed_body;

@@ -330,7 +330,8 @@ impl RapierRobot {
                     convert::to_vector(&origin),
                     false,
                 );
-                bodies[self.bodies[k]].add_torque(convert::to_vector(&(rotation * self.tau.fixed_rows::<3>(iv + 3))), false);
+                bodies[self.bodies[k]]
+                    .add_torque(convert::to_vector(&(rotation * self.tau.fixed_rows::<3>(iv + 3))), false);
                 continue;
             }
             let tau = self.tau[iv];
@@ -417,7 +418,8 @@ impl RapierRobot {
         if self.free_root {
             let (x_world_base, (v, w)) = self.root_state();
             let (lin, ang) = (a.fixed_rows::<3>(0).into_owned(), a.fixed_rows::<3>(3).into_owned());
-            let (v_dot, w_dot) = free_root::from_rapier_acceleration(&x_world_base, &self.coms[0], (&v, &w), &lin, &ang);
+            let (v_dot, w_dot) =
+                free_root::from_rapier_acceleration(&x_world_base, &self.coms[0], (&v, &w), &lin, &ang);
             qdd.fixed_rows_mut::<3>(0).copy_from(&v_dot);
             qdd.fixed_rows_mut::<3>(3).copy_from(&w_dot);
         }

@@ -3,8 +3,8 @@
 //! rapier's world-frame centre-of-mass accelerations) is ABA's.
 //!
 //! Tolerances: the state round trip within 1e-6 (f32 of values of order 1); q̈ at rest
-//! within 1e-4 relative to max(1, |q̈|∞), the model comparison's bound at rest
-//! (`compare::QDD_AT_REST_TOLERANCE` is 1e-3; the fixed-base robots reach 5e-5).
+//! within 1e-5 relative to max(1, |q̈|∞): f32 round-off, as the fixed-base robots'
+//! 1e-7 to 5e-5 (7e-7 seen here).
 
 use lagrange::{Data, aba, configuration};
 use lagrange_rapier::compare::{comparison_model, relative_error};
@@ -14,7 +14,8 @@ use nalgebra::{DVector, UnitQuaternion, Vector3};
 fn solo() -> lagrange::Model {
     let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../assets/example-robot-data/robots/solo_description/robots/solo12.urdf");
-    let description = lagrange_cad::load(&path, &Default::default()).expect("loads").with_floating_base().expect("floats");
+    let description =
+        lagrange_cad::load(&path, &Default::default()).expect("loads").with_floating_base().expect("floats");
     comparison_model(description.model())
 }
 
@@ -59,7 +60,7 @@ fn at_rest_a_free_root_accelerates_as_aba_says() {
     let ours = aba(&model, &mut Data::new(&model), &q, &zero, &tau).clone();
     let error = relative_error(&robot.generalized_acceleration(), &ours);
     println!("q̈ at rest, relative error {error:.2e}");
-    assert!(error < 1e-4, "relative error {error}: rapier {} ours {}", robot.generalized_acceleration(), ours);
+    assert!(error < 1e-5, "relative error {error}: rapier {} ours {}", robot.generalized_acceleration(), ours);
     // The base falls: v̇ in base axes is gravity turned into them, plus what the legs do.
     let gravity_in_base = pose_rotation(&q).transpose() * Vector3::new(0.0, 0.0, -9.81);
     assert!(ours.fixed_rows::<3>(0).dot(&gravity_in_base) > 0.0);

@@ -7,10 +7,23 @@
 //! own statics by more than the tolerance (see `held_arm_box::TORQUE_TOLERANCE`). Its
 //! test holds everything else to the tolerances, and asserts that deviation (so that it
 //! fails, and the scene can be judged whole, once rapier carries the box's moment).
+//!
+//! The three take about 8 s in a release build (the Solo-12's meshes as convex hulls,
+//! 2000 steps on both sides) and minutes in a debug one, so a debug build says loudly
+//! that it skipped them and passes; CI runs
+//! `cargo test --release -p lagrange_rapier --test scenes -- --nocapture`.
 
 use lagrange_rapier::scene::{Check, Scene, SceneReport, held_arm_box};
 
-fn run(scene: Scene) -> SceneReport {
+/// The scene's report, or `None` (and a loud line) in a debug build.
+fn run(scene: Scene) -> Option<SceneReport> {
+    if cfg!(debug_assertions) {
+        lagrange_test_support::skip(
+            "the rapier scenes run in release builds only (minutes in debug); run: \
+             cargo test --release -p lagrange_rapier --test scenes -- --nocapture",
+        );
+        return None;
+    }
     let report = scene.run().unwrap_or_else(|e| panic!("{}: {e}", scene.name()));
     println!("{}: {}", report.scene, report.setup);
     for c in &report.checks {
@@ -28,7 +41,7 @@ fn run(scene: Scene) -> SceneReport {
     for note in &report.notes {
         println!("  {note}");
     }
-    report
+    Some(report)
 }
 
 fn failures(checks: &[&Check]) -> Vec<String> {
@@ -37,9 +50,11 @@ fn failures(checks: &[&Check]) -> Vec<String> {
 
 #[test]
 fn held_arm_box_agrees_but_for_rapier_s_holding_torques() {
-    let report = run(Scene::HeldArmBox);
-    let (rapier_torques, others): (Vec<&Check>, Vec<&Check>) =
-        report.checks.iter().partition(|c| c.quantity.starts_with("rapier:") || c.quantity.starts_with("holding torque"));
+    let Some(report) = run(Scene::HeldArmBox) else { return };
+    let (rapier_torques, others): (Vec<&Check>, Vec<&Check>) = report
+        .checks
+        .iter()
+        .partition(|c| c.quantity.starts_with("rapier:") || c.quantity.starts_with("holding torque"));
     assert_eq!(rapier_torques.len(), 4, "two torque differences and rapier's two statics residuals");
     // Our torques against our statics, and the box's rest pose, within the tolerances.
     assert!(failures(&others).is_empty(), "{:#?}", failures(&others));
@@ -57,12 +72,12 @@ fn held_arm_box_agrees_but_for_rapier_s_holding_torques() {
 
 #[test]
 fn quadruped_stand_agrees() {
-    let report = run(Scene::QuadrupedStand);
+    let Some(report) = run(Scene::QuadrupedStand) else { return };
     assert!(report.passed(), "{report:#?}");
 }
 
 #[test]
 fn free_float_agrees() {
-    let report = run(Scene::FreeFloat);
+    let Some(report) = run(Scene::FreeFloat) else { return };
     assert!(report.passed(), "{report:#?}");
 }

@@ -18,9 +18,9 @@ pub enum SceneError {
         /// The scenes' names.
         known: String,
     },
-    /// A bundled robot did not load.
+    /// A bundled robot did not load (boxed: the import error is large).
     #[error("cannot load the scene's robot: {0}")]
-    Import(#[from] lagrange_cad::ImportError),
+    Import(Box<lagrange_cad::ImportError>),
     /// A robot model could not be built (a floating base added).
     #[error(transparent)]
     Build(#[from] lagrange::BuildError),
@@ -42,4 +42,10 @@ pub enum SceneError {
     /// The joint torques could not be saturated (a size mismatch).
     #[error(transparent)]
     Compare(#[from] crate::compare::CompareError),
+}
+
+impl From<lagrange_cad::ImportError> for SceneError {
+    fn from(error: lagrange_cad::ImportError) -> Self {
+        SceneError::Import(Box::new(error))
+    }
 }

@@ -46,15 +46,21 @@ pub const KD: f64 = 20.0;
 /// changing sign with the forearm's tilt — a rapier deviation this scene reports
 /// rather than hides, so its torque rows fail.
 pub const TORQUE_TOLERANCE: f64 = 0.01;
-/// \[m\] the box's rest position may differ by this much (each component): rapier's
-/// soft contact rests with a penetration of up to its allowed linear error (1 mm,
-/// `IntegrationParameters::normalized_allowed_linear_error` × length unit) under
-/// the weight, our contact solve within its 0.1 mm slop.
+/// \[m\] the box's rest position may differ by this much (each component). Height:
+/// rapier's soft contact rests with a penetration of up to its allowed linear error
+/// (1 mm, `IntegrationParameters::normalized_allowed_linear_error` × length unit;
+/// 0.33 mm more than ours seen), ours within the core's 0.1 mm slop. Along the arm:
+/// the box lands on a forearm that sags under the impact and slides down it by 1–2 mm
+/// before friction holds it, by how much depends on each solver's friction during the
+/// impact (ours an exact Coulomb cone at velocity level once per step, rapier's soft,
+/// per substep); 0.8 mm apart seen.
 pub const POSITION_TOLERANCE: f64 = 1e-3;
-/// \[rad\] the box's rest orientations may differ by this much: the forearm's tilt
-/// under the load, (box weight × lever arm) / kp ≈ 7e-3 rad, is the same on both sides
-/// to the torque tolerance over kp (1e-5 rad); the box lies flat on it within the
-/// penetration tolerance over its 0.1 m width.
+/// \[rad\] the box's rest orientations may differ by this much (the angle of
+/// R_oursᵀ R_rapier). The tilt is the forearm's under the load, the same on both sides
+/// to the torque tolerance over kp (1e-5 rad) plus rapier's penetration across the
+/// box's 0.1 m (≤ 1e-2 rad; 2e-4 seen); the yaw is held only by friction, and the four
+/// corners' landing impulses turn it by a few mrad (3.7e-3 rad seen: a corner moving
+/// 0.2 mm).
 pub const ANGLE_TOLERANCE: f64 = 1e-2;
 
 const URDF: &str = r#"<robot name="held_arm">
@@ -118,7 +124,8 @@ pub fn run() -> Result<SceneReport, SceneError> {
     let box_speed_rapier = crate::convert::from_vector(robot.world().bodies[box_handle].linvel()).norm();
     let box_rapier = crate::convert::from_pose(robot.world().bodies[box_handle].position());
 
-    let statics_ours = statics(&model, &world.robots()[0].state().q, &box_ours.translation, world.body_mass(0).expect("added"));
+    let statics_ours =
+        statics(&model, &world.robots()[0].state().q, &box_ours.translation, world.body_mass(0).expect("added"));
     let box_mass_rapier = crate::convert::from_real(robot.world().bodies[box_handle].mass());
     let statics_rapier = statics(&model, &robot.q(), &box_rapier.translation, box_mass_rapier);
     let mut checks = Vec::new();
@@ -152,7 +159,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
             box_ours.translation[axis],
             box_rapier.translation[axis],
             POSITION_TOLERANCE,
-            "|Δ|; rapier's allowed penetration (1 mm)",
+            if axis == 2 { "|Δz|; rapier's allowed penetration (1 mm)" } else { "|Δ|; the slide while landing" },
         ));
     }
     let turn = nalgebra::Rotation3::from_matrix_unchecked(box_ours.rotation.transpose() * box_rapier.rotation).angle();
@@ -164,7 +171,7 @@ pub fn run() -> Result<SceneReport, SceneError> {
         rapier: tilt(&box_rapier.rotation),
         error: turn,
         tolerance: ANGLE_TOLERANCE,
-        judged: "the angle of R_oursᵀ R_rapier; the forearm's tilt under the load",
+        judged: "the angle of R_oursᵀ R_rapier; the yaw, held only by friction",
     });
     Ok(SceneReport {
         scene: "held-arm-box",
@@ -173,11 +180,14 @@ pub fn run() -> Result<SceneReport, SceneError> {
              a 0.1 m box of 1 kg dropped on its forearm; {DURATION} s at dt = {DT} s (rapier: 4 substeps)"
         ),
         checks,
-        notes: vec![format!(
-            "largest deviation of the holding torques from their mean over the last {WINDOW} s: ours [{:.3}, {:.3}] N m, \
+        notes: vec![
+            format!(
+                "largest deviation of the holding torques from their mean over the last {WINDOW} s: ours [{:.3}, {:.3}] N m, \
              rapier [{:.3}, {:.3}] N m (ours chatters: the arm and the box exchange impulses in a 3-step cycle)",
-            spread_ours[0], spread_ours[1], spread_rapier[0], spread_rapier[1]
-        ), format!("the box's speed at the end: ours {box_speed_ours:.2e} m/s, rapier {box_speed_rapier:.2e} m/s")],
+                spread_ours[0], spread_ours[1], spread_rapier[0], spread_rapier[1]
+            ),
+            format!("the box's speed at the end: ours {box_speed_ours:.2e} m/s, rapier {box_speed_rapier:.2e} m/s"),
+        ],
     })
 }
 
@@ -202,6 +212,7 @@ fn statics(model: &lagrange::Model, q: &DVector<f64>, box_centre: &Vector3<f64>,
 fn mean_and_spread(samples: &[DVector<f64>]) -> (DVector<f64>, DVector<f64>) {
     let n = samples.len() as f64;
     let mean = samples.iter().fold(DVector::zeros(2), |m, s| m + s) / n;
-    let spread = samples.iter().fold(DVector::zeros(2), |m: DVector<f64>, s| m.zip_map(&(s - &mean), |a, d| a.max(d.abs())));
+    let spread =
+        samples.iter().fold(DVector::zeros(2), |m: DVector<f64>, s| m.zip_map(&(s - &mean), |a, d| a.max(d.abs())));
     (mean, spread)
 }

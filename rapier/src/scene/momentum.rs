@@ -22,7 +22,9 @@ pub(crate) fn rapier(robot: &RapierRobot) -> CentroidalMomentum {
             let body = &bodies[robot.rigid_body(i)];
             let mass = from_real(body.mass());
             let rotation = crate::convert::from_pose(body.position()).rotation;
-            let inertia = rotation * from_matrix(&body.mass_properties().local_mprops.reconstruct_inertia_matrix()) * rotation.transpose();
+            let inertia = rotation
+                * from_matrix(&body.mass_properties().local_mprops.reconstruct_inertia_matrix())
+                * rotation.transpose();
             let com = from_vector(body.center_of_mass());
             let (v, w) = robot.body_velocity(i);
             (mass, com, v, inertia * w)

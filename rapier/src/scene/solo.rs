@@ -9,7 +9,8 @@ use super::SceneError;
 
 /// The bundled Solo-12 URDF (its meshes beside it).
 pub fn urdf_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets/example-robot-data/robots/solo_description/robots/solo12.urdf")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../assets/example-robot-data/robots/solo_description/robots/solo12.urdf")
 }
 
 /// The Solo-12 with a free-flyer root.
