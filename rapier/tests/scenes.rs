@@ -25,22 +25,7 @@ fn run(scene: Scene) -> Option<SceneReport> {
         return None;
     }
     let report = scene.run().unwrap_or_else(|e| panic!("{}: {e}", scene.name()));
-    println!("{}: {}", report.scene, report.setup);
-    for c in &report.checks {
-        println!(
-            "  {} [{}]: ours {:.6e}, rapier {:.6e}, judged {:.3e} ≤ {:.1e}: {}",
-            c.quantity,
-            c.unit,
-            c.ours,
-            c.rapier,
-            c.error,
-            c.tolerance,
-            if c.passed() { "ok" } else { "FAILS" }
-        );
-    }
-    for note in &report.notes {
-        println!("  {note}");
-    }
+    println!("{report}");
     Some(report)
 }
 

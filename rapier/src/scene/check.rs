@@ -1,5 +1,7 @@
 //! One compared quantity of a scene, and a scene's report.
 
+use std::fmt;
+
 use serde::Serialize;
 
 /// A quantity measured on both sides and the number judged against its tolerance.
@@ -57,5 +59,34 @@ impl SceneReport {
     /// Whether every check passed.
     pub fn passed(&self) -> bool {
         self.checks.iter().all(Check::passed)
+    }
+}
+
+impl fmt::Display for SceneReport {
+    /// The report as a table: setup, one row per check (quantity, unit, both values,
+    /// the judged number, its tolerance, the verdict, and what is judged), the notes
+    /// and the verdict.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "Scene `{}` against rapier3d 0.36 (its multibody, colliders and contacts; f32)", self.scene)?;
+        writeln!(f, "{}\n", self.setup)?;
+        writeln!(
+            f,
+            "{:<92} {:>6} {:>13} {:>13} {:>10} {:>9}  verdict",
+            "quantity", "unit", "ours", "rapier", "judged", "tolerance"
+        )?;
+        for c in &self.checks {
+            let verdict = if c.passed() { "ok" } else { "FAILS" };
+            writeln!(
+                f,
+                "{:<92} {:>6} {:>13.6e} {:>13.6e} {:>10.3e} {:>9.1e}  {verdict}",
+                c.quantity, c.unit, c.ours, c.rapier, c.error, c.tolerance
+            )?;
+            writeln!(f, "    judged: {}", c.judged)?;
+        }
+        for note in &self.notes {
+            writeln!(f, "note: {note}")?;
+        }
+        let verdict = if self.passed() { "agreement within tolerance" } else { "NO agreement within tolerance" };
+        writeln!(f, "{verdict}")
     }
 }

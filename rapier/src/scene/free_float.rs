@@ -78,10 +78,10 @@ pub fn run() -> Result<SceneReport, SceneError> {
     let h0_rapier = momentum::rapier(&robot);
     let (scale_linear, scale_angular) = (h0.linear.norm(), h0.angular.norm());
     let relative = |a: &CentroidalMomentum, b: &CentroidalMomentum| {
-        ((a.linear - b.linear).norm() / scale_linear, (a.angular - b.angular).norm() / scale_angular)
+        [(a.linear - b.linear).norm() / scale_linear, (a.angular - b.angular).norm() / scale_angular]
     };
     let mut worst = Worst::default();
-    worst.record(&relative(&h0_rapier, &h0), &(0.0, 0.0), &(0.0, 0.0));
+    worst.record(&relative(&h0_rapier, &h0), &[0.0; 2], &[0.0; 2]);
     let steps = (DURATION / DT).round() as usize;
     let every = (SAMPLE / DT).round() as usize;
     for step in 1..=steps {
@@ -99,46 +99,34 @@ pub fn run() -> Result<SceneReport, SceneError> {
             worst.record(&relative(&h_rapier, &h_ours), &relative(&h_ours, &h0), &relative(&h_rapier, &h0_rapier));
         }
     }
-    let checks = vec![
-        Check {
-            quantity: "linear momentum: our largest change / |p₀|".into(),
+    let start = [(scale_linear, h0_rapier.linear.norm()), (scale_angular, h0_rapier.angular.norm())];
+    let mut checks = Vec::new();
+    for (i, (name, symbol, unit)) in
+        [("linear momentum", "p", "kg m/s"), ("angular momentum about the centre of mass", "L", "kg m²/s")]
+            .into_iter()
+            .enumerate()
+    {
+        checks.push(Check {
+            quantity: format!("{name}: our largest change / |{symbol}₀| (rapier's own shown)"),
             unit: "1",
-            ours: worst.ours_drift.0,
-            rapier: worst.rapier_drift.0,
-            error: worst.ours_drift.0,
+            ours: worst.ours_drift[i],
+            rapier: worst.rapier_drift[i],
+            error: worst.ours_drift[i],
             tolerance: OURS_DRIFT_TOLERANCE,
-            judged: "ours (rapier's shown); RK4's (|q̇| dt)⁴",
-        },
-        Check {
-            quantity: "angular momentum about the centre of mass: our largest change / |L₀|".into(),
-            unit: "1",
-            ours: worst.ours_drift.1,
-            rapier: worst.rapier_drift.1,
-            error: worst.ours_drift.1,
-            tolerance: OURS_DRIFT_TOLERANCE,
-            judged: "ours (rapier's shown); RK4's (|q̇| dt)⁴",
-        },
-        Check {
-            quantity: format!("linear momentum, |p₀| = {scale_linear:.4} kg m/s: largest |p_rapier − p_ours| / |p₀|"),
-            unit: "1",
-            ours: scale_linear,
-            rapier: h0_rapier.linear.norm(),
-            error: worst.difference.0,
-            tolerance: AGREEMENT_TOLERANCE,
-            judged: "over the samples; f32 and rapier's linearized velocity terms, O(dt |q̇|)",
-        },
-        Check {
+            judged: "ours; RK4's (|q̇| dt)⁴",
+        });
+        checks.push(Check {
             quantity: format!(
-                "angular momentum, |L₀| = {scale_angular:.4} kg m²/s: largest |L_rapier − L_ours| / |L₀|"
+                "{name}: largest |{symbol}_rapier − {symbol}_ours| / |{symbol}₀| (|{symbol}₀| in {unit} shown)"
             ),
             unit: "1",
-            ours: scale_angular,
-            rapier: h0_rapier.angular.norm(),
-            error: worst.difference.1,
+            ours: start[i].0,
+            rapier: start[i].1,
+            error: worst.difference[i],
             tolerance: AGREEMENT_TOLERANCE,
             judged: "over the samples; f32 and rapier's linearized velocity terms, O(dt |q̇|)",
-        },
-    ];
+        });
+    }
     Ok(SceneReport {
         scene: "free-float",
         setup: format!(
@@ -151,22 +139,25 @@ pub fn run() -> Result<SceneReport, SceneError> {
     })
 }
 
-/// The largest relative differences seen: (linear, angular).
+/// The largest relative differences seen: [linear, angular].
 #[derive(Default)]
 struct Worst {
     /// Rapier against ours.
-    difference: (f64, f64),
+    difference: [f64; 2],
     /// Ours against our start.
-    ours_drift: (f64, f64),
+    ours_drift: [f64; 2],
     /// Rapier's against its start.
-    rapier_drift: (f64, f64),
+    rapier_drift: [f64; 2],
 }
 
 impl Worst {
-    fn record(&mut self, difference: &(f64, f64), ours: &(f64, f64), rapier: &(f64, f64)) {
-        let max = |a: &mut (f64, f64), b: &(f64, f64)| *a = (a.0.max(b.0), a.1.max(b.1));
-        max(&mut self.difference, difference);
-        max(&mut self.ours_drift, ours);
-        max(&mut self.rapier_drift, rapier);
+    fn record(&mut self, difference: &[f64; 2], ours: &[f64; 2], rapier: &[f64; 2]) {
+        for (worst, seen) in
+            [(&mut self.difference, difference), (&mut self.ours_drift, ours), (&mut self.rapier_drift, rapier)]
+        {
+            for (w, s) in worst.iter_mut().zip(seen) {
+                *w = w.max(*s);
+            }
+        }
     }
 }
