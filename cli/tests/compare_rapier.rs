@@ -108,3 +108,40 @@ fn bad_arguments_are_errors() {
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).contains("is longer than the duration 0.001 s"), "{}", text(&out.stderr));
 }
+
+#[test]
+fn a_scene_is_named_or_refused() {
+    let out = lagrange(&["compare-rapier", "--scene", "juggling"], None);
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(err.contains("no scene `juggling`; expected one of held-arm-box, quadruped-stand, free-float"), "{err}");
+    // A scene takes no model, and without either there is nothing to compare.
+    let out = lagrange(&["compare-rapier", "builtin:scara", "--scene", "free-float"], None);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("cannot be used with"), "{}", text(&out.stderr));
+    let out = lagrange(&["compare-rapier"], None);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("<MODEL>"), "{}", text(&out.stderr));
+}
+
+#[test]
+fn a_scene_prints_its_checks_and_verdict() {
+    if cfg!(debug_assertions) {
+        lagrange_test_support::skip(
+            "the rapier scenes run in release builds only (minutes in debug); run: \
+             cargo test --release -p lagrange_rapier --test scenes -- --nocapture",
+        );
+        return;
+    }
+    let out = lagrange(&["compare-rapier", "--scene", "free-float", "--json"], None);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let json: Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(json["passed"], true);
+    assert_eq!(json["report"]["scene"], "free-float");
+    assert_eq!(json["report"]["checks"].as_array().map(Vec::len), Some(4));
+    // held-arm-box fails on rapier's holding torques: exit status 1, a table that says so.
+    let out = lagrange(&["compare-rapier", "--scene", "held-arm-box"], None);
+    assert_eq!(out.status.code(), Some(1));
+    let table = text(&out.stdout);
+    assert!(table.contains("FAILS") && table.contains("NO agreement within tolerance"), "{table}");
+}
