@@ -8,7 +8,7 @@
 //! test holds everything else to the tolerances, and asserts that deviation (so that it
 //! fails, and the scene can be judged whole, once rapier carries the box's moment).
 //!
-//! The three take about 8 s in a release build (the Solo-12's meshes as convex hulls,
+//! The three take about 7 s in a release build (the Solo-12's meshes as convex hulls,
 //! 2000 steps on both sides) and minutes in a debug one, so a debug build says loudly
 //! that it skipped them and passes; CI runs
 //! `cargo test --release -p lagrange_rapier --test scenes -- --nocapture`.
