@@ -126,13 +126,6 @@ fn a_scene_is_named_or_refused() {
 
 #[test]
 fn a_scene_prints_its_checks_and_verdict() {
-    if cfg!(debug_assertions) {
-        lagrange_test_support::skip(
-            "the rapier scenes run in release builds only (minutes in debug); run: \
-             cargo test --release -p lagrange_rapier --test scenes -- --nocapture",
-        );
-        return;
-    }
     let out = lagrange(&["compare-rapier", "--scene", "free-float", "--json"], None);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let json: Value = serde_json::from_slice(&out.stdout).expect("JSON");

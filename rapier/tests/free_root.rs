@@ -69,3 +69,12 @@ fn at_rest_a_free_root_accelerates_as_aba_says() {
 fn pose_rotation(q: &DVector<f64>) -> nalgebra::Matrix3<f64> {
     UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[6], q[3], q[4], q[5])).to_rotation_matrix().into_inner()
 }
+
+#[test]
+fn the_model_comparison_refuses_a_floating_base() {
+    let model = solo();
+    let options = lagrange_rapier::compare::ValidationOptions::new(&model);
+    let error = lagrange_rapier::compare::validate(&model, &options, &mut |_, _| {}).expect_err("refused");
+    assert!(matches!(&error, lagrange_rapier::compare::CompareError::NotScalar { kind: "floating", .. }), "{error}");
+    assert!(error.to_string().contains("--scene"), "{error}");
+}

@@ -8,25 +8,16 @@
 //! test holds everything else to the tolerances, and asserts that deviation (so that it
 //! fails, and the scene can be judged whole, once rapier carries the box's moment).
 //!
-//! The three take about 7 s in a release build (the Solo-12's meshes as convex hulls,
-//! 2000 steps on both sides) and minutes in a debug one, so a debug build says loudly
-//! that it skipped them and passes; CI runs
-//! `cargo test --release -p lagrange_rapier --test scenes -- --nocapture`.
+//! The three take about 6 s in the test profile (the dependencies are optimized), so they
+//! run with the rest of `cargo test --workspace`.
 
 use lagrange_rapier::scene::{Check, Scene, SceneReport, held_arm_box};
 
-/// The scene's report, or `None` (and a loud line) in a debug build.
-fn run(scene: Scene) -> Option<SceneReport> {
-    if cfg!(debug_assertions) {
-        lagrange_test_support::skip(
-            "the rapier scenes run in release builds only (minutes in debug); run: \
-             cargo test --release -p lagrange_rapier --test scenes -- --nocapture",
-        );
-        return None;
-    }
+/// The scene's report, printed.
+fn run(scene: Scene) -> SceneReport {
     let report = scene.run().unwrap_or_else(|e| panic!("{}: {e}", scene.name()));
     println!("{report}");
-    Some(report)
+    report
 }
 
 fn failures(checks: &[&Check]) -> Vec<String> {
@@ -35,7 +26,7 @@ fn failures(checks: &[&Check]) -> Vec<String> {
 
 #[test]
 fn held_arm_box_agrees_but_for_rapier_s_holding_torques() {
-    let Some(report) = run(Scene::HeldArmBox) else { return };
+    let report = run(Scene::HeldArmBox);
     let (rapier_torques, others): (Vec<&Check>, Vec<&Check>) = report
         .checks
         .iter()
@@ -57,12 +48,12 @@ fn held_arm_box_agrees_but_for_rapier_s_holding_torques() {
 
 #[test]
 fn quadruped_stand_agrees() {
-    let Some(report) = run(Scene::QuadrupedStand) else { return };
+    let report = run(Scene::QuadrupedStand);
     assert!(report.passed(), "{report:#?}");
 }
 
 #[test]
 fn free_float_agrees() {
-    let Some(report) = run(Scene::FreeFloat) else { return };
+    let report = run(Scene::FreeFloat);
     assert!(report.passed(), "{report:#?}");
 }
