@@ -17,10 +17,10 @@ pub enum RapierError {
         /// The model's name.
         robot: String,
     },
-    /// A spherical or free-flyer joint: the rapier twin builds joints with one
-    /// degree of freedom.
+    /// A spherical joint, or a free-flyer that is not the root: the rapier twin builds
+    /// joints with one degree of freedom and a free root.
     #[error(
-        "robot `{robot}`: joint `{joint}` is a {kind} joint; the rapier twin compares joints with one degree of freedom only"
+        "robot `{robot}`: joint `{joint}` is a {kind} joint; the rapier twin builds joints with one degree of freedom and a free-flyer root only"
     )]
     NotScalar {
         /// The model's name.
@@ -34,7 +34,7 @@ pub enum RapierError {
     #[error("0 substeps per step; expected at least 1")]
     NoSubsteps,
     /// A vector of the wrong size.
-    #[error("{what} has {got} entries, expected {expected} (one per joint)")]
+    #[error("{what} has {got} entries, expected {expected} (nq for q, nv for velocities and torques)")]
     Size {
         /// Which vector.
         what: &'static str,
