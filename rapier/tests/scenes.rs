@@ -44,6 +44,9 @@ fn held_arm_box_agrees_but_for_rapier_s_holding_torques() {
         let unexplained = (difference.error - residual.error).abs();
         assert!(unexplained < held_arm_box::TORQUE_TOLERANCE, "{}: {unexplained} N m unexplained", difference.quantity);
     }
+    lagrange_test_support::expected_failure(
+        "compare-rapier --scene held-arm-box: rapier's holding torques miss 0.022 N m of the resting box's moment (its own statics), beyond the 0.01 N m tolerance; ours match statics to 3e-4 N m",
+    );
 }
 
 #[test]
