@@ -1,41 +1,17 @@
-//! The identities of `identities.rs` on seeded random floating trees: a free-flyer
-//! root (Pinocchio's conventions) and spherical joints mixed with revolute,
-//! continuous and prismatic ones, so `q` has quaternions and `nq > nv`. Derivatives
-//! along the configuration are taken on the manifold, `q ⊕ ±h q̇`
-//! ([`lagrange::configuration::integrate`]). Also: the configuration operations
-//! against each other and against finite differences, and the centroidal momentum.
+//! What only floating trees have (seeded random trees with a free-flyer root and
+//! spherical joints, so `q` has quaternions and `nq > nv`; `identities.rs` runs the
+//! identities of every tree on them too): φ as the gradient of P and the Jacobians
+//! against finite differences along `q ⊕ ±h q̇`, the centroidal momentum, and the
+//! configuration operations against each other and against finite differences.
 
 mod common;
 
 use common::*;
-use lagrange::configuration::{dexp_inverse, difference, integrate, neutral};
+use lagrange::configuration::{dexp_inverse, difference, neutral};
 use lagrange::*;
-use nalgebra::{DMatrix, DVector, Vector3};
+use nalgebra::{DVector, Vector3};
 
 const TIGHT: f64 = 1e-12;
-
-/// Sizes of the random trees (moving joints besides the free-flyer).
-const FLOATING_SIZES: [usize; 6] = [0, 1, 3, 6, 12, 24];
-
-fn for_each_case(mut check: impl FnMut(&Model, &DVector<f64>, &DVector<f64>, &DVector<f64>)) {
-    for (s, &n) in FLOATING_SIZES.iter().enumerate() {
-        let model = random_floating_tree(100 + s as u64, n);
-        let mut r = rng(s as u64 ^ 0xf10a7);
-        for _ in 0..3 {
-            let q = random_configuration(&mut r, &model, 2.0);
-            let qd = random_vector(&mut r, model.nv(), 2.0);
-            let qdd = random_vector(&mut r, model.nv(), 2.0);
-            check(&model, &q, &qd, &qdd);
-        }
-    }
-}
-
-/// `q ⊕ v`.
-fn plus(model: &Model, q: &DVector<f64>, v: &DVector<f64>) -> DVector<f64> {
-    let mut out = DVector::zeros(model.nq());
-    integrate(model, q.as_slice(), v.as_slice(), out.as_mut_slice());
-    out
-}
 
 /// `q1 ⊖ q0`.
 fn minus(model: &Model, q1: &DVector<f64>, q0: &DVector<f64>) -> DVector<f64> {
@@ -56,92 +32,8 @@ fn the_random_trees_have_quaternions() {
 }
 
 #[test]
-fn crba_columns_equal_rnea_with_unit_accelerations() {
-    for_each_case(|model, q, _, _| {
-        let n = model.nv();
-        let mut data = Data::new(model);
-        let zero = DVector::zeros(n);
-        let g = rnea(model, &mut data, q, &zero, &zero).clone();
-        let d = crba(model, &mut data, q).clone();
-        for i in 0..n {
-            let mut e = DVector::zeros(n);
-            e[i] = 1.0;
-            let column = rnea(model, &mut data, q, &zero, &e) - &g;
-            assert_close(column.as_slice(), d.column(i).as_slice(), TIGHT, "CRBA column");
-        }
-        assert!((&d - d.transpose()).abs().max() == 0.0, "D is symmetric");
-    });
-}
-
-#[test]
-fn aba_inverts_rnea() {
-    for_each_case(|model, q, qd, qdd| {
-        let mut data = Data::new(model);
-        let tau = rnea(model, &mut data, q, qd, qdd).clone();
-        let back = aba(model, &mut data, q, qd, &tau).clone();
-        assert_close(back.as_slice(), qdd.as_slice(), 1e-9, "ABA(RNEA(q̈))");
-    });
-}
-
-#[test]
-fn coriolis_times_velocity_plus_gravity_is_the_bias() {
-    for_each_case(|model, q, qd, _| {
-        let mut data = Data::new(model);
-        let c = coriolis_matrix(model, &mut data, q, qd).clone();
-        let phi = gravity_vector(model, &mut data, q).clone();
-        let b = bias(model, &mut data, q, qd).clone();
-        assert_close((c * qd + phi).as_slice(), b.as_slice(), TIGHT, "C q̇ + φ");
-    });
-}
-
-#[test]
-fn d_dot_minus_two_c_is_skew_symmetric() {
-    for_each_case(|model, q, qd, _| {
-        let mut data = Data::new(model);
-        let c = coriolis_matrix(model, &mut data, q, qd).clone();
-        let h = 1e-5;
-        let dp = crba(model, &mut data, &plus(model, q, &(qd * h))).clone();
-        let dm = crba(model, &mut data, &plus(model, q, &(qd * -h))).clone();
-        let d_dot = (dp - dm) / (2.0 * h);
-        let n_mat: DMatrix<f64> = &d_dot - &c * 2.0;
-        let skew_error = (&n_mat + n_mat.transpose()).abs().max();
-        assert!(skew_error < 1e-7 * scale_of(d_dot.as_slice()), "N + Nᵀ = {skew_error:e}");
-    });
-}
-
-#[test]
-fn kinetic_energy_is_half_qd_d_qd() {
-    for_each_case(|model, q, qd, _| {
-        let mut data = Data::new(model);
-        let d = crba(model, &mut data, q).clone();
-        let k = kinetic_energy(model, &mut data, q, qd);
-        let expected = 0.5 * (qd.transpose() * d * qd)[(0, 0)];
-        assert!((k - expected).abs() < TIGHT * expected.abs().max(1.0), "K {k} vs {expected}");
-    });
-}
-
-#[test]
-fn power_balance_along_aba_motion() {
-    // d(K + P)/dt = q̇ᵀ τ along (q ⊕ t q̇, q̇ + t q̈).
-    for_each_case(|model, q, qd, tau| {
-        let mut data = Data::new(model);
-        let qdd = aba(model, &mut data, q, qd, tau).clone();
-        let mut energy = |q: &DVector<f64>, qd: &DVector<f64>| {
-            kinetic_energy(model, &mut data, q, qd) + potential_energy(model, &mut data, q)
-        };
-        let h = 1e-6;
-        let ep = energy(&plus(model, q, &(qd * h)), &(qd + &qdd * h));
-        let em = energy(&plus(model, q, &(qd * -h)), &(qd - &qdd * h));
-        let de = (ep - em) / (2.0 * h);
-        let power = qd.dot(tau);
-        let scale = power.abs().max(qd.norm() * qdd.norm()).max(1.0);
-        assert!((de - power).abs() < 1e-6 * scale, "dE/dt {de} vs q̇ᵀτ {power}");
-    });
-}
-
-#[test]
 fn gravity_is_the_gradient_of_the_potential_on_the_manifold() {
-    for_each_case(|model, q, _, _| {
+    for_each_floating_case(|model, q, _, _| {
         let mut data = Data::new(model);
         let phi = gravity_vector(model, &mut data, q).clone();
         let h = 1e-6;
@@ -162,7 +54,7 @@ fn gravity_is_the_gradient_of_the_potential_on_the_manifold() {
 
 #[test]
 fn jacobians_match_velocities_and_finite_differences() {
-    for_each_case(|model, q, qd, _| {
+    for_each_floating_case(|model, q, qd, _| {
         let mut data = Data::new(model);
         let h = 1e-6;
         for frame in [model.frames().len() - 1, model.frames().len() / 2] {
@@ -189,7 +81,7 @@ fn jacobians_match_velocities_and_finite_differences() {
 
 #[test]
 fn centroidal_map_times_velocity_is_the_momentum() {
-    for_each_case(|model, q, qd, _| {
+    for_each_floating_case(|model, q, qd, _| {
         let mut data = Data::new(model);
         let h = centroidal_momentum(model, &mut data, q, qd);
         centroidal_map(model, &mut data, q);
@@ -212,7 +104,7 @@ fn centroidal_map_times_velocity_is_the_momentum() {
 
 #[test]
 fn integrate_and_difference_are_inverse() {
-    for_each_case(|model, q, qd, _| {
+    for_each_floating_case(|model, q, qd, _| {
         let v = qd * 0.7;
         let q1 = plus(model, q, &v);
         assert_close(minus(model, &q1, q).as_slice(), v.as_slice(), TIGHT, "(q ⊕ v) ⊖ q = v");
@@ -237,7 +129,7 @@ fn integrate_and_difference_are_inverse() {
 #[test]
 fn dexp_inverse_is_the_rate_of_the_displacement() {
     // q(t) = q0 ⊕ u(t) with body velocity v: u(t + h) ⊖ … = u + h dexp⁻¹(u) v + O(h²).
-    for_each_case(|model, q, u, v| {
+    for_each_floating_case(|model, q, u, v| {
         let u = u * 0.8;
         let mut rate = DVector::zeros(model.nv());
         dexp_inverse(model, u.as_slice(), v.as_slice(), rate.as_mut_slice());

@@ -1,7 +1,9 @@
 //! Identities between independent algorithms on seeded random trees of 1–30 joints
 //! with mixed joint types: CRBA vs RNEA, ABA ∘ RNEA = identity, the textbook
 //! Lagrange path vs the recursive algorithms, Ḋ − 2C skew, C q̇ + φ = bias, the
-//! power balance, Jacobians vs finite differences, external wrenches.
+//! power balance, Jacobians vs finite differences, external wrenches. The identities
+//! that hold for any joint run on random floating trees with spherical joints too
+//! ([`for_every_case`]), derivatives taken along `q ⊕ ±h q̇` on the manifold.
 
 mod common;
 
@@ -28,9 +30,15 @@ fn for_each_case(mut check: impl FnMut(&Model, &DVector<f64>, &DVector<f64>, &DV
     }
 }
 
+/// [`for_each_case`], then the same on the floating trees.
+fn for_every_case(mut check: impl FnMut(&Model, &DVector<f64>, &DVector<f64>, &DVector<f64>)) {
+    for_each_case(&mut check);
+    for_each_floating_case(&mut check);
+}
+
 #[test]
 fn crba_columns_equal_rnea_with_unit_accelerations() {
-    for_each_case(|model, q, _, _| {
+    for_every_case(|model, q, _, _| {
         let n = model.nv();
         let mut data = Data::new(model);
         let zero = DVector::zeros(n);
@@ -48,7 +56,7 @@ fn crba_columns_equal_rnea_with_unit_accelerations() {
 
 #[test]
 fn aba_inverts_rnea() {
-    for_each_case(|model, q, qd, qdd| {
+    for_every_case(|model, q, qd, qdd| {
         let mut data = Data::new(model);
         let tau = rnea(model, &mut data, q, qd, qdd).clone();
         let back = aba(model, &mut data, q, qd, &tau).clone();
@@ -86,7 +94,7 @@ fn textbook_lagrange_path_equals_recursive_algorithms() {
 
 #[test]
 fn coriolis_times_velocity_plus_gravity_is_the_bias() {
-    for_each_case(|model, q, qd, _| {
+    for_every_case(|model, q, qd, _| {
         let mut data = Data::new(model);
         let c = coriolis_matrix(model, &mut data, q, qd).clone();
         let phi = gravity_vector(model, &mut data, q).clone();
@@ -97,13 +105,13 @@ fn coriolis_times_velocity_plus_gravity_is_the_bias() {
 
 #[test]
 fn d_dot_minus_two_c_is_skew_symmetric() {
-    for_each_case(|model, q, qd, _| {
+    for_every_case(|model, q, qd, _| {
         let mut data = Data::new(model);
         let c = coriolis_matrix(model, &mut data, q, qd).clone();
         // Ḋ by central differences along q̇ (step 1e-5: error ~1e-10 relative).
         let h = 1e-5;
-        let dp = crba(model, &mut data, &(q + qd * h)).clone();
-        let dm = crba(model, &mut data, &(q - qd * h)).clone();
+        let dp = crba(model, &mut data, &plus(model, q, &(qd * h))).clone();
+        let dm = crba(model, &mut data, &plus(model, q, &(qd * -h))).clone();
         let d_dot = (dp - dm) / (2.0 * h);
         let n_mat: DMatrix<f64> = &d_dot - &c * 2.0;
         let skew_error = (&n_mat + n_mat.transpose()).abs().max();
@@ -115,7 +123,7 @@ fn d_dot_minus_two_c_is_skew_symmetric() {
 
 #[test]
 fn kinetic_energy_is_half_qd_d_qd() {
-    for_each_case(|model, q, qd, _| {
+    for_every_case(|model, q, qd, _| {
         let mut data = Data::new(model);
         let d = crba(model, &mut data, q).clone();
         let k = kinetic_energy(model, &mut data, q, qd);
@@ -127,14 +135,16 @@ fn kinetic_energy_is_half_qd_d_qd() {
 #[test]
 fn power_balance_along_aba_motion() {
     // d(K + P)/dt = q̇ᵀ τ: E differentiated along the state derivative (q̇, ABA(q, q̇, τ)).
-    for_each_case(|model, q, qd, tau| {
+    for_every_case(|model, q, qd, tau| {
         let mut data = Data::new(model);
         let qdd = aba(model, &mut data, q, qd, tau).clone();
         let mut energy = |q: &DVector<f64>, qd: &DVector<f64>| {
             kinetic_energy(model, &mut data, q, qd) + potential_energy(model, &mut data, q)
         };
         let h = 1e-6;
-        let de = (energy(&(q + qd * h), &(qd + &qdd * h)) - energy(&(q - qd * h), &(qd - &qdd * h))) / (2.0 * h);
+        let ep = energy(&plus(model, q, &(qd * h)), &(qd + &qdd * h));
+        let em = energy(&plus(model, q, &(qd * -h)), &(qd - &qdd * h));
+        let de = (ep - em) / (2.0 * h);
         let power = qd.dot(tau);
         let scale = power.abs().max(qd.norm() * qdd.norm()).max(1.0);
         assert!((de - power).abs() < 1e-6 * scale, "dE/dt {de} vs q̇ᵀτ {power}");

@@ -136,3 +136,27 @@ pub fn assert_close(a: &[f64], b: &[f64], tol: f64, what: &str) {
     let err = a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
     assert!(err <= tol * scale, "{what}: max error {err:.3e} > {tol:.1e} × {scale:.3e}\n  got  {a:?}\n  want {b:?}");
 }
+
+/// `q ⊕ v` ([`lagrange::configuration::integrate`]): `q + v` for a scalar model.
+pub fn plus(model: &Model, q: &DVector<f64>, v: &DVector<f64>) -> DVector<f64> {
+    let mut out = DVector::zeros(model.nq());
+    lagrange::configuration::integrate(model, q.as_slice(), v.as_slice(), out.as_mut_slice());
+    out
+}
+
+/// Sizes of the random floating trees (moving joints besides the free-flyer).
+pub const FLOATING_SIZES: [usize; 6] = [0, 1, 3, 6, 12, 24];
+
+/// Runs `check` on three random states (q, q̇, q̈) of each seeded random floating tree.
+pub fn for_each_floating_case(mut check: impl FnMut(&Model, &DVector<f64>, &DVector<f64>, &DVector<f64>)) {
+    for (s, &n) in FLOATING_SIZES.iter().enumerate() {
+        let model = random_floating_tree(100 + s as u64, n);
+        let mut r = rng(s as u64 ^ 0xf10a7);
+        for _ in 0..3 {
+            let q = random_configuration(&mut r, &model, 2.0);
+            let qd = random_vector(&mut r, model.nv(), 2.0);
+            let qdd = random_vector(&mut r, model.nv(), 2.0);
+            check(&model, &q, &qd, &qdd);
+        }
+    }
+}
