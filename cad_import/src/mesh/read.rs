@@ -98,3 +98,31 @@ fn binary_stl_without_solid(mut bytes: Vec<u8>) -> Vec<u8> {
     }
     bytes
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A binary STL of one triangle whose header begins with `solid`, as SolidWorks
+    /// writes them (the Solo-12's feet are such files).
+    #[test]
+    fn a_binary_stl_whose_header_says_solid_is_read_as_binary() {
+        let mut bytes = b"solid foot".to_vec();
+        bytes.resize(80, b' ');
+        bytes.extend_from_slice(&1u32.to_le_bytes());
+        for v in [[0.0f32, 0.0, 1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]] {
+            for x in v {
+                bytes.extend_from_slice(&x.to_le_bytes());
+            }
+        }
+        bytes.extend_from_slice(&0u16.to_le_bytes());
+        let path = std::env::temp_dir().join(format!("lagrange_solid_header_{}.stl", std::process::id()));
+        std::fs::write(&path, &bytes).unwrap();
+        let mesh = read(&path, Vector3::new(1.0, 1.0, 1.0));
+        std::fs::remove_file(&path).ok();
+        let mesh = mesh.unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(mesh.triangles().len(), 1);
+        // The same bytes with another count are not binary: left alone.
+        assert_eq!(binary_stl_without_solid(b"solid x\nendsolid x\n".to_vec()), b"solid x\nendsolid x\n");
+    }
+}
