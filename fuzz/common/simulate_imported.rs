@@ -31,7 +31,8 @@ pub fn simulate_imported(model: &Model) {
             let mut sim = new();
             let gains = vec![Gains { kp: 100.0, kd: 20.0 }; model.nv()];
             sim.set_controller(controller, &gains).expect("one gain per joint");
-            for k in 0..model.nv() {
+            // Targets on the joints with one degree of freedom (a floating base takes torques only).
+            for k in (0..model.nv()).filter(|&k| model.scalar_q_index(k).is_some()) {
                 let command = if k % 2 == 0 { Command::Position { q: 0.3, qd: 0.0 } } else { Command::Velocity(-0.5) };
                 sim.set_command(k, command).expect("a joint index");
             }
@@ -42,7 +43,7 @@ pub fn simulate_imported(model: &Model) {
                 let mut sim = new();
                 for (k, joint) in model.joints().iter().enumerate() {
                     if joint.actuator.motor.is_some() {
-                        sim.set_command(k, drive).expect("a joint with a motor");
+                        sim.set_command(model.idx_v(k), drive).expect("a joint with a motor");
                     }
                 }
                 run(&mut sim, model, None);
@@ -55,15 +56,17 @@ pub fn simulate_imported(model: &Model) {
     }
 }
 
-/// [`STEPS`] steps from a state with each limited joint on its upper stop and every
-/// joint moving; an error ends the run.
+/// [`STEPS`] steps from a state with each limited joint on its upper stop (a floating
+/// base at the origin) and every coordinate moving; an error ends the run.
 fn run(sim: &mut Simulator, model: &Model, wrench: Option<(usize, Force)>) {
     if let Some((frame, wrench)) = wrench {
         sim.add_external_wrench(frame, wrench);
     }
-    let q = model.joints().iter().map(|j| j.limits.filter(|l| l.enforced).map_or(0.1, |l| l.upper));
-    let mut state = SimState::at_rest(DVector::from_iterator(model.nv(), q));
-    state.qd.fill(1.0);
+    let mut q = lagrange::configuration::neutral(model);
+    for (k, joint) in model.joints().iter().enumerate().filter(|(_, j)| j.kind.is_scalar()) {
+        q[model.idx_q(k)] = joint.limits.filter(|l| l.enforced).map_or(0.1, |l| l.upper);
+    }
+    let mut state = SimState::new(q, DVector::from_element(model.nv(), 1.0));
     for _ in 0..STEPS {
         if sim.step(&mut state).is_err() {
             return;

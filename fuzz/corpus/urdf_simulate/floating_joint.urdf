@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<!-- urdfdom reads a floating joint; Lagrange's core makes it a free-flyer (6 degrees of freedom) -->
+<robot name="floating_joint">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="free" type="floating"><parent link="base"/><child link="arm"/></joint>
+</robot>
