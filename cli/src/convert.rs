@@ -50,7 +50,7 @@ pub fn run(path: &Path, args: &ConvertArgs, load: &LoadArgs) -> Result<(), Sourc
         Target::RobotToml => output.with_file_name(format!("{stem}.urdf")),
     };
     write_urdf(&robot, &urdf_path)?;
-    println!("Wrote {} (from {format}: {} moving joints)", urdf_path.display(), robot.model.nv());
+    println!("Wrote {} (from {format}: {} moving joints)", urdf_path.display(), robot.model.n_joints());
     if args.to == Target::RobotToml {
         let text = to_robot_toml(&robot.model, &format!("{stem}.urdf"));
         std::fs::write(&output, text).map_err(|source| SourceError::Write { path: output.clone(), source })?;
