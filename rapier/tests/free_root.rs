@@ -71,10 +71,23 @@ fn pose_rotation(q: &DVector<f64>) -> nalgebra::Matrix3<f64> {
 }
 
 #[test]
-fn the_model_comparison_refuses_a_floating_base() {
+fn the_model_comparison_holds_a_floating_base_to_the_same_tolerances() {
+    // A short study (0.25 s, four levels down to 1/3840 s, 4 random states) keeps the
+    // debug build quick; `lagrange compare-rapier solo12.urdf --floating-base` runs the
+    // full one (q̈ at rest 3.9e-6, order 0.94, trajectory ratio 1.27 seen).
     let model = solo();
-    let options = lagrange_rapier::compare::ValidationOptions::new(&model);
-    let error = lagrange_rapier::compare::validate(&model, &options, &mut |_, _| {}).expect_err("refused");
-    assert!(matches!(&error, lagrange_rapier::compare::CompareError::NotScalar { kind: "floating", .. }), "{error}");
-    assert!(error.to_string().contains("--scene"), "{error}");
+    let options = lagrange_rapier::compare::ValidationOptions {
+        duration: 0.25,
+        smallest_dt: 1.0 / 3840.0,
+        levels: 4,
+        random_states: 4,
+        ..lagrange_rapier::compare::ValidationOptions::new(&model)
+    };
+    let validation = lagrange_rapier::compare::validate(&model, &options, &mut |_, _| {}).expect("compared");
+    eprintln!(
+        "floating Solo-12 against rapier: q̈ at rest {:.1e}, order {:.2}, trajectory ratio {:.2}",
+        validation.qdd_max_rel_error_at_rest, validation.convergence_order, validation.trajectory_error_ratio
+    );
+    assert!(validation.passed, "{validation:#?}");
+    assert!(validation.qdd_max_rel_error_at_rest < 1e-5, "at rest {}", validation.qdd_max_rel_error_at_rest);
 }

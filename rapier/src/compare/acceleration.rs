@@ -86,7 +86,8 @@ fn check(
     };
     for tau in torques {
         for (q, qd) in states {
-            for (what, v) in [("q", q), ("qd", qd), ("tau", tau)] {
+            let nq = dynamics.model().nq();
+            for (what, v, n) in [("q", q, nq), ("qd", qd, n), ("tau", tau, n)] {
                 if v.len() != n {
                     return Err(CompareError::Size { what, got: v.len(), expected: n });
                 }

@@ -97,10 +97,10 @@ pub fn study(
         let rk4 = simulate(dynamics, Engine::Lagrange(Integrator::Rk4), scenario, dt, progress)?;
         rows.push(ConvergenceRow {
             dt,
-            rapier_error: run.max_error(&reference),
-            rapier_default_error: default.max_error(&reference),
-            euler_error: euler.max_error(&reference),
-            rk4_error: rk4.max_error(&reference),
+            rapier_error: run.max_error(dynamics.model(), &reference),
+            rapier_default_error: default.max_error(dynamics.model(), &reference),
+            euler_error: euler.max_error(dynamics.model(), &reference),
+            rk4_error: rk4.max_error(dynamics.model(), &reference),
             rapier_energy_drift: run.energy_drift(),
             rapier_default_energy_drift: default.energy_drift(),
             euler_energy_drift: euler.energy_drift(),

@@ -72,8 +72,7 @@ impl Dynamics for LagrangeDynamics {
         let mut sim = Simulator::new(self.model.clone(), run.integrator, run.dt)?.without_source_friction();
         let commands: Vec<Command> = run.scenario.tau.iter().map(|&t| Command::Torque(t)).collect();
         sim.set_commands(&commands)?;
-        let mut state = SimState::at_rest(run.scenario.q0.clone());
-        state.qd.copy_from(&run.scenario.qd0);
+        let mut state = SimState::new(run.scenario.q0.clone(), run.scenario.qd0.clone());
         for _ in 0..run.steps {
             sim.step(&mut state)?;
             sample(&state.q, &state.qd);

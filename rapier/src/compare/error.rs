@@ -13,20 +13,6 @@ pub enum CompareError {
     /// Lagrange's simulator refused a setting or its state became NaN.
     #[error(transparent)]
     Simulator(#[from] lagrange::simulate::SimError),
-    /// A spherical or free-flyer joint: the model comparison (accelerations,
-    /// trajectories, convergence) takes joints with one degree of freedom; floating
-    /// bases are compared in the scenes ([`crate::scene`]).
-    #[error(
-        "robot `{robot}`: joint `{joint}` is a {kind} joint; the model comparison takes joints with one degree of freedom only (compare floating bases with --scene)"
-    )]
-    NotScalar {
-        /// The model's name.
-        robot: String,
-        /// The joint.
-        joint: String,
-        /// `spherical` or `floating`.
-        kind: &'static str,
-    },
     /// A vector of the wrong size.
     #[error("{what} has {got} entries, expected {expected} (one per joint)")]
     Size {

@@ -31,14 +31,17 @@ pub fn random_states(model: &Model, count: usize, speed: f64, seed: u64) -> Vec<
         .collect()
 }
 
+/// A random pose: each joint with one degree of freedom drawn as the module says; a
+/// free-flyer or spherical joint at its neutral placement.
 fn pose(model: &Model, rng: &mut ChaCha8Rng) -> DVector<f64> {
-    DVector::from_iterator(
-        model.nv(),
-        model.joints().iter().map(|j| match j.limits {
+    let mut q = lagrange::configuration::neutral(model);
+    for (k, j) in model.joints().iter().enumerate().filter(|(_, j)| j.kind.is_scalar()) {
+        q[model.idx_q(k)] = match j.limits {
             // A width that overflows (limits near ±f64::MAX) would make the range panic.
             Some(l) if l.lower < l.upper && (l.upper - l.lower).is_finite() => rng.random_range(l.lower..=l.upper),
             _ if j.kind.is_rotational() => rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI),
             _ => rng.random_range(-PRISMATIC_RANGE..=PRISMATIC_RANGE),
-        }),
-    )
+        };
+    }
+    q
 }

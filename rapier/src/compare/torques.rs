@@ -9,8 +9,8 @@ use super::CompareError;
 /// [N m or N] τ_k = D_kk(q) × 1 rad/s² (or m/s²): the torque that would give joint `k`
 /// alone a unit acceleration at `q` (armature included), whatever the robot's size.
 pub fn unit_acceleration_torques(model: &Model, q: &DVector<f64>) -> Result<DVector<f64>, CompareError> {
-    if q.len() != model.nv() {
-        return Err(CompareError::Size { what: "q", got: q.len(), expected: model.nv() });
+    if q.len() != model.nq() {
+        return Err(CompareError::Size { what: "q", got: q.len(), expected: model.nq() });
     }
     let mut data = Data::new(model);
     Ok(crba(model, &mut data, q).diagonal())

@@ -55,15 +55,20 @@ impl Trajectory {
     }
 
     /// [rad or m] the largest position difference from `reference`, over every sample
-    /// of this run and every joint. `reference` must be sampled at a step that divides
-    /// this run's.
-    pub fn max_error(&self, reference: &Trajectory) -> f64 {
+    /// of this run and every coordinate of `model`'s configuration difference
+    /// ([`lagrange::configuration::difference`]: a floating base's in its tangent space).
+    /// `reference` must be sampled at a step that divides this run's.
+    pub fn max_error(&self, model: &Model, reference: &Trajectory) -> f64 {
         let stride = (self.dt / reference.dt).round().max(1.0) as usize;
+        let mut d = vec![0.0; model.nv()];
         self.q
             .iter()
             .enumerate()
             .filter_map(|(k, q)| reference.q.get(k * stride).map(|r| (q, r)))
-            .flat_map(|(q, r)| q.iter().zip(r).map(|(a, b)| (a - b).abs()))
+            .map(|(q, r)| {
+                lagrange::configuration::difference(model, r, q, &mut d);
+                d.iter().fold(0.0, |m: f64, e| if e.is_nan() || m.is_nan() { f64::NAN } else { m.max(e.abs()) })
+            })
             // NaN-propagating maximum: a diverged run is never "close".
             .fold(0.0, |m: f64, e| if e.is_nan() || m.is_nan() { f64::NAN } else { m.max(e) })
     }
@@ -79,8 +84,8 @@ pub fn simulate(
     dt: f64,
     progress: &mut dyn FnMut(),
 ) -> Result<Trajectory, CompareError> {
-    let n = dynamics.model().nv();
-    for (what, v) in [("q0", &scenario.q0), ("qd0", &scenario.qd0), ("tau", &scenario.tau)] {
+    let (nq, n) = (dynamics.model().nq(), dynamics.model().nv());
+    for (what, v, n) in [("q0", &scenario.q0, nq), ("qd0", &scenario.qd0, n), ("tau", &scenario.tau, n)] {
         if v.len() != n {
             return Err(CompareError::Size { what, got: v.len(), expected: n });
         }

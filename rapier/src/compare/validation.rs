@@ -57,7 +57,7 @@ impl ValidationOptions {
             duration: 1.0,
             smallest_dt: 1.0 / 7680.0,
             levels: 6,
-            initial_q: DVector::zeros(n),
+            initial_q: lagrange::configuration::neutral(model),
             initial_qd: DVector::zeros(n),
             torques: None,
             poses: Vec::new(),
@@ -203,10 +203,6 @@ pub fn validate_with(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<Validation, CompareError> {
     let model = dynamics.model().clone();
-    if let Some(joint) = model.joints().iter().find(|j| !j.kind.is_scalar()) {
-        let (robot, joint, kind) = (model.name().to_string(), joint.name.clone(), joint.kind.name());
-        return Err(CompareError::NotScalar { robot, joint, kind });
-    }
     let n = model.nv();
     if !(options.duration.is_finite() && options.duration > 0.0) {
         return Err(CompareError::BadTime { what: "the duration", value: options.duration });
