@@ -306,12 +306,7 @@ fn check_quaternions(
     state: usize,
 ) -> Result<(), EvalError> {
     for (k, joint) in model.joints().iter().enumerate() {
-        let iq = model.idx_q(k);
-        let range = match joint.kind {
-            lagrange::JointKind::Spherical => iq..iq + 4,
-            lagrange::JointKind::FreeFlyer => iq + 3..iq + 7,
-            _ => continue,
-        };
+        let Some(range) = lagrange::configuration::quaternion_range(joint.kind, model.idx_q(k)) else { continue };
         let norm = q.rows(range.start, 4).norm();
         if (norm - 1.0).abs() > 1e-6 {
             let first = order.q.iter().position(|&i| i == range.start).unwrap_or(range.start);

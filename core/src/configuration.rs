@@ -192,8 +192,9 @@ pub fn transport_velocity(model: &Model, displacement: &[f64], v: &mut [f64]) {
     }
 }
 
-/// The quaternion coordinates of joint `kind` whose configuration starts at `iq`.
-pub(crate) fn quaternion_range(kind: JointKind, iq: usize) -> Option<std::ops::Range<usize>> {
+/// The quaternion coordinates of a joint of `kind` whose configuration starts at `iq`
+/// (`None` for a joint with one degree of freedom).
+pub fn quaternion_range(kind: JointKind, iq: usize) -> Option<std::ops::Range<usize>> {
     match kind {
         JointKind::Spherical => Some(iq..iq + 4),
         JointKind::FreeFlyer => Some(iq + 3..iq + 7),

@@ -7,44 +7,16 @@
 //! hind legs, which carry more of the body whose centre of mass is 16 mm behind the
 //! base centre, sag by about 2°).
 
-use lagrange::simulate::{Command, Controller, Gains, Integrator, SimState, Simulator};
-use lagrange_cad::{Surface, urdf::UrdfOptions};
-use lagrange_rapier::collision::MeshMode;
-use lagrange_rapier::contact::{Ground, RobotDetector};
-use lagrange_rapier::world::World;
-use nalgebra::{DVector, UnitQuaternion, Vector3};
+use lagrange::simulate::{Gains, Integrator};
+use lagrange_rapier::scene::solo::standing_world;
+use nalgebra::{UnitQuaternion, Vector3};
 
 const DT: f64 = 1e-3;
-/// HAA, HFE, KFE of each leg: the crouch.
-const CROUCH: [f64; 3] = [0.0, 0.8, -1.6];
-
-fn solo12() -> lagrange_cad::Description {
-    let urdf = lagrange_test_support::repo_file("assets/example-robot-data/robots/solo_description/robots/solo12.urdf");
-    lagrange_cad::load(&urdf, &UrdfOptions::default()).expect("solo12 loads").with_floating_base().expect("floats")
-}
 
 #[test]
 fn the_quadruped_stands_on_its_feet_at_the_height_its_kinematics_gives() {
-    let description = solo12();
-    let model = description.model().clone();
-    let mut q = lagrange::configuration::neutral(&model);
-    q[2] = 0.25;
-    for leg in 0..4 {
-        q.rows_mut(7 + 3 * leg, 3).copy_from_slice(&CROUCH);
-    }
-    let state = SimState::new(q.clone(), DVector::zeros(model.nv()));
-    let mut simulator = Simulator::new(model.clone(), Integrator::Rk4, DT).unwrap();
-    simulator.set_controller(Controller::Pd, &vec![Gains { kp: 20.0, kd: 0.5 }; model.nv()]).unwrap();
-    let targets: Vec<Command> = (0..model.nv())
-        .map(|k| model.scalar_q_index(k).map_or(Command::Torque(0.0), |i| Command::Position { q: q[i], qd: 0.0 }))
-        .collect();
-    simulator.set_commands(&targets).unwrap();
-    let mut detector =
-        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).unwrap();
-    detector.disable_pairs_touching_at(&model, &q);
-    let mut world = World::new(DT, model.gravity()).unwrap();
-    world.set_ground(Ground { height: 0.0, surface: Surface::DEFAULT }).unwrap();
-    world.add_robot(simulator, state, detector).unwrap();
+    let mut world = standing_world(DT, Integrator::Rk4, 0.25, Gains { kp: 20.0, kd: 0.5 }, false).unwrap();
+    let model = world.robots()[0].simulator().model().clone();
     for _ in 0..2000 {
         world.step().unwrap();
     }

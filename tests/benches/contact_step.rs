@@ -5,44 +5,18 @@
 //! URDF with a free joint added (tests/benches/README.md).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use lagrange::simulate::{Command, Controller, Gains, Integrator, SimState, Simulator};
-use lagrange_cad::Surface;
-use lagrange_cad::urdf::UrdfOptions;
-use lagrange_rapier::collision::MeshMode;
-use lagrange_rapier::contact::{Ground, RobotDetector};
+use lagrange::simulate::{Gains, Integrator, SimState};
+use lagrange_rapier::scene::solo::standing_world;
 use lagrange_rapier::world::World;
-use nalgebra::DVector;
 
 const DT: f64 = 1e-3;
 
-/// The quadruped dropped in a crouch (HFE 0.8, KFE −1.6) and settled for 1 s: every
-/// collision shape against the ground and the others (`feet_only` false), or only the
-/// four feet against the ground, as `mujoco_quadruped.py` sets MuJoCo up.
+/// The quadruped dropped in a crouch (HFE 0.8, KFE −1.6) under PD kp 5, kd 0.1 and
+/// settled for 1 s: every collision shape against the ground and the others
+/// (`feet_only` false), or only the four feet against the ground, as
+/// `mujoco_quadruped.py` sets MuJoCo up.
 fn standing(integrator: Integrator, feet_only: bool) -> (World, SimState) {
-    let urdf = lagrange_test_support::repo_file("assets/example-robot-data/robots/solo_description/robots/solo12.urdf");
-    let description = lagrange_cad::load(&urdf, &UrdfOptions::default()).unwrap().with_floating_base().unwrap();
-    let model = description.model().clone();
-    let mut q = lagrange::configuration::neutral(&model);
-    q[2] = 0.25;
-    for leg in 0..4 {
-        q.rows_mut(7 + 3 * leg, 3).copy_from_slice(&[0.0, 0.8, -1.6]);
-    }
-    let mut simulator = Simulator::new(model.clone(), integrator, DT).unwrap();
-    simulator.set_controller(Controller::Pd, &vec![Gains { kp: 5.0, kd: 0.1 }; model.nv()]).unwrap();
-    let targets: Vec<Command> = (0..model.nv())
-        .map(|k| model.scalar_q_index(k).map_or(Command::Torque(0.0), |i| Command::Position { q: q[i], qd: 0.0 }))
-        .collect();
-    simulator.set_commands(&targets).unwrap();
-    let mut detector =
-        RobotDetector::from_robot(&description.robot, &description.collision, MeshMode::ConvexHull).unwrap();
-    detector.disable_pairs_touching_at(&model, &q);
-    if feet_only {
-        let feet: Vec<_> = detector.shapes().iter().filter(|s| s.link.ends_with("_FOOT")).cloned().collect();
-        detector = RobotDetector::new(&model, feet, &[]).unwrap();
-    }
-    let mut world = World::new(DT, model.gravity()).unwrap();
-    world.set_ground(Ground { height: 0.0, surface: Surface::DEFAULT }).unwrap();
-    world.add_robot(simulator, SimState::new(q, DVector::zeros(model.nv())), detector).unwrap();
+    let mut world = standing_world(DT, integrator, 0.25, Gains { kp: 5.0, kd: 0.1 }, feet_only).unwrap();
     for _ in 0..1000 {
         world.step().unwrap();
     }

@@ -15,5 +15,5 @@ mod solver;
 
 pub use detector::{ContactDetector, NoContacts};
 pub use row::{Contact, ContactSettings, ExternalBody, Touches};
-pub(crate) use solver::Hold;
-pub use solver::{ContactImpulse, ContactSolver};
+pub use solver::ContactImpulse;
+pub(crate) use solver::{ContactSolver, Hold};

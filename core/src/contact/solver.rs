@@ -41,7 +41,7 @@ pub struct ContactImpulse {
 /// The solver's buffers, sized for the robot and grown (once) to the largest number of
 /// contacts seen, so that a step allocates nothing after the first.
 #[derive(Clone, Debug)]
-pub struct ContactSolver {
+pub(crate) struct ContactSolver {
     nv: usize,
     /// Per contact: the 3 × nv Jacobian of the relative velocity in the contact frame
     /// (rows normal, tangent 1, tangent 2), row-major.
@@ -75,7 +75,7 @@ pub struct ContactSolver {
 
 impl ContactSolver {
     /// Buffers for `model`.
-    pub fn new(model: &Model) -> Self {
+    pub(crate) fn new(model: &Model) -> Self {
         let nv = model.nv();
         Self {
             nv,
@@ -98,7 +98,7 @@ impl ContactSolver {
     }
 
     /// The contacts of the last solve with their impulses and forces.
-    pub fn results(&self) -> &[ContactImpulse] {
+    pub(crate) fn results(&self) -> &[ContactImpulse] {
         &self.results
     }
 

@@ -707,9 +707,9 @@ impl Simulator {
         let energy = |data: &mut crate::Data, state: &SimState| {
             crate::kinetic_energy(model, data, &state.q, &state.qd) + crate::potential_energy(model, data, &state.q)
         };
+        // The energies recompute the poses of `state.q` and leave D(q) in place.
         let before = energy(data, state);
         let bodies_before: f64 = bodies.iter().map(kinetic_energy_of).sum();
-        crate::crba(model, data, &state.q);
         c.solver.prepare(model, data, &c.contacts, &c.holds, bodies);
         // Velocity targets: an open contact may close to touching by the step's end; a
         // touching one stops (or bounces back, for an impact faster than the threshold).
@@ -937,7 +937,7 @@ impl Simulator {
         for (what, v) in [("position", &state.q), ("velocity", &state.qd), ("current", &state.current)] {
             if let Some(k) = v.iter().position(|x| !x.is_finite()) {
                 let joint = if what == "position" {
-                    (0..model.n_joints()).rev().find(|&j| model.idx_q(j) <= k).map_or(0, |j| j)
+                    (0..model.n_joints()).rev().find(|&j| model.idx_q(j) <= k).unwrap_or(0)
                 } else {
                     model.dof_body(k) - 1
                 };

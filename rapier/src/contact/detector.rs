@@ -197,16 +197,8 @@ impl RobotDetector {
                 removed.push([a.body, b.body]);
             }
         }
-        let keep: Vec<bool> = self
-            .self_pairs
-            .iter()
-            .map(|[i, j]| !removed.contains(&[self.shapes[*i].body, self.shapes[*j].body]))
-            .collect();
-        let mut k = 0;
-        self.self_pairs.retain(|_| {
-            k += 1;
-            keep[k - 1]
-        });
+        let shapes = &self.shapes;
+        self.self_pairs.retain(|[i, j]| !removed.contains(&[shapes[*i].body, shapes[*j].body]));
         self.self_caches = caches(self.self_pairs.len());
         removed
     }

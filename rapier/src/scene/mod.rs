@@ -22,7 +22,7 @@ pub mod held_arm_box;
 mod momentum;
 mod pd;
 pub mod quadruped_stand;
-mod solo;
+pub mod solo;
 mod twin;
 
 use std::str::FromStr;
