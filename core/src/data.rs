@@ -75,6 +75,9 @@ pub struct Data {
     /// angular momentum about the centre of mass [kg m²/s], world axes), so that
     /// `h_g = A_g q̇`: [`crate::centroidal_map`].
     pub centroidal_map: Matrix6xX<f64>,
+    /// The loop closures' and couplings' rows, multipliers and solver buffers
+    /// ([`crate::constraint`]).
+    pub constraints: crate::constraint::ConstraintData,
 }
 
 impl Data {
@@ -109,6 +112,7 @@ impl Data {
             christoffel: vec![0.0; nv * nv * nv],
             coriolis: DMatrix::zeros(nv, nv),
             centroidal_map: Matrix6xX::zeros(nv),
+            constraints: crate::constraint::ConstraintData::new(model),
         }
     }
 

@@ -14,6 +14,7 @@
 //! | D(q) | [`crba`] |
 //! | q̈ | [`aba`], [`aba_with_external`] |
 //! | φ(q), C q̇ + φ | [`gravity_vector`], [`bias`] |
+//! | q̈ with loops closed and joints coupled, λ | [`constrained_aba`] ([`constraint`]) |
 //! | c_ijk, C(q, q̇) | [`christoffel_symbols`], [`coriolis_matrix`] |
 //! | K, P | [`kinetic_energy`], [`potential_energy`] |
 //! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
@@ -47,6 +48,7 @@
 pub mod actuator;
 mod algorithms;
 pub mod configuration;
+pub mod constraint;
 pub mod contact;
 mod data;
 pub mod dh;
@@ -58,10 +60,14 @@ pub mod spatial;
 pub mod textbook;
 
 pub use actuator::Actuator;
+pub use constraint::{
+    constrained_aba, constraint_drift, constraint_jacobian, constraint_rank, constraint_residual, project_configuration,
+    project_velocity,
+};
 pub use algorithms::*;
 pub use data::Data;
 pub use model::{
-    BuildError, Frame, FrameKind, Joint, JointDynamics, JointKind, JointSpec, JointType, Model, ModelBuilder,
-    PositionLimits, ROOT_JOINT, UNIVERSE,
+    BuildError, Components, CouplingSpec, Frame, FrameKind, Joint, JointCoupling, JointDynamics, JointKind, JointSpec,
+    JointType, LoopClosure, LoopKind, LoopSpec, Model, ModelBuilder, PositionLimits, ROOT_JOINT, UNIVERSE,
 };
 pub use spatial::{Force, Motion, SpatialInertia, Transform};

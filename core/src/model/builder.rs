@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use nalgebra::{Unit, Vector3};
 use thiserror::Error;
 
+use super::closure::{CouplingSpec, JointCoupling, LoopClosure, LoopSpec};
 use super::{Frame, FrameKind, Joint, JointDynamics, JointKind, Model, PositionLimits};
 use crate::actuator::Actuator;
 use crate::spatial::{SpatialInertia, Transform};
@@ -186,6 +187,54 @@ pub enum BuildError {
         /// `rad` or `m`.
         unit: &'static str,
     },
+    /// A loop closure names a link that does not exist.
+    #[error("loop closure `{closure}` names link `{link}`, which does not exist")]
+    UnknownLoopLink {
+        /// The closure.
+        closure: String,
+        /// The missing link.
+        link: String,
+    },
+    /// A loop closure whose two frames are on the same rigid body: nothing moves
+    /// between them, so it closes no loop.
+    #[error(
+        "loop closure `{closure}` joins links `{link_a}` and `{link_b}`, which are one rigid body: it closes no loop"
+    )]
+    LoopOnOneBody {
+        /// The closure.
+        closure: String,
+        /// Frame A's link.
+        link_a: String,
+        /// Frame B's link.
+        link_b: String,
+    },
+    /// Two loop closures share a name.
+    #[error("two loop closures are called `{name}`")]
+    DuplicateLoop {
+        /// The repeated name.
+        name: String,
+    },
+    /// A coupling names a joint that does not exist or is fixed.
+    #[error("the coupling of `{follower}` names {role} joint `{joint}`, which is not a moving joint of the model")]
+    UnknownCoupledJoint {
+        /// The follower.
+        follower: String,
+        /// `follower` or `leader`.
+        role: &'static str,
+        /// The joint named.
+        joint: String,
+    },
+    /// A coupling of a joint with more than one degree of freedom, of a joint with
+    /// itself, or of a follower with two leaders.
+    #[error("joint `{follower}` cannot follow `{leader}`: {reason}")]
+    BadCoupling {
+        /// The follower.
+        follower: String,
+        /// The leader.
+        leader: String,
+        /// Why.
+        reason: &'static str,
+    },
 }
 
 impl BuildError {
@@ -233,6 +282,8 @@ pub struct ModelBuilder {
     gravity: Vector3<f64>,
     links: Vec<(String, SpatialInertia)>,
     joints: Vec<JointSpec>,
+    loops: Vec<LoopSpec>,
+    couplings: Vec<CouplingSpec>,
     floating_base: bool,
 }
 
@@ -244,6 +295,8 @@ impl ModelBuilder {
             gravity: Vector3::new(0.0, 0.0, -9.81),
             links: Vec::new(),
             joints: Vec::new(),
+            loops: Vec::new(),
+            couplings: Vec::new(),
             floating_base: false,
         }
     }
@@ -263,6 +316,19 @@ impl ModelBuilder {
     /// Adds a joint.
     pub fn add_joint(&mut self, joint: JointSpec) -> &mut Self {
         self.joints.push(joint);
+        self
+    }
+
+    /// Adds a loop closure: the joint of a closed kinematic loop that the tree leaves
+    /// out, kept as an equality constraint between its two frames.
+    pub fn add_loop(&mut self, closure: LoopSpec) -> &mut Self {
+        self.loops.push(closure);
+        self
+    }
+
+    /// Adds a joint coupling (URDF `<mimic>`), kept as an equality constraint.
+    pub fn add_coupling(&mut self, coupling: CouplingSpec) -> &mut Self {
+        self.couplings.push(coupling);
         self
     }
 
@@ -301,6 +367,8 @@ impl ModelBuilder {
             body_names: vec![self.links[root].0.clone()],
             inertias: vec![SpatialInertia::zero()],
             frames: Vec::new(),
+            loops: Vec::new(),
+            couplings: Vec::new(),
         };
         let mut visited = vec![false; self.links.len()];
         // Depth-first, pre-order: a body is numbered when the walk reaches it, so the
@@ -355,6 +423,17 @@ impl ModelBuilder {
             model.idx_v.push(model.dof_body.len());
             model.nq += joint.kind.nq();
             model.dof_body.extend(std::iter::repeat_n(k + 1, joint.kind.nv()));
+        }
+        model.loops = self.loops.iter().map(|spec| resolve_loop(&model, spec)).collect::<Result<_, _>>()?;
+        if let Some(name) = duplicate(self.loops.iter().map(|l| l.name.as_str())) {
+            return Err(BuildError::DuplicateLoop { name: name.to_string() });
+        }
+        model.couplings =
+            self.couplings.iter().map(|spec| resolve_coupling(&model, spec)).collect::<Result<_, _>>()?;
+        if let Some(name) = duplicate(self.couplings.iter().map(|c| c.follower.as_str())) {
+            let leader = self.couplings.iter().rev().find(|c| c.follower == name).map(|c| c.leader.clone());
+            let reason = "it already follows another joint";
+            return Err(BuildError::BadCoupling { follower: name.to_string(), leader: leader.unwrap_or_default(), reason });
         }
         Ok(model)
     }
@@ -790,4 +869,90 @@ mod tests {
         b.gravity(Vector3::new(0.0, f64::NAN, 0.0));
         assert_eq!(b.build().unwrap_err().to_string(), "the gravity is NaN, expected a finite number");
     }
+}
+
+/// The first name that appears twice.
+fn duplicate<'a>(names: impl Iterator<Item = &'a str>) -> Option<&'a str> {
+    let mut seen = std::collections::HashSet::new();
+    names.into_iter().find(|n| !seen.insert(*n))
+}
+
+/// The body carrying link `link` and the link's placement in it.
+fn link_placement(model: &Model, link: &str) -> Option<(usize, Transform)> {
+    model.frames.iter().find(|f| f.kind == FrameKind::Link && f.name == link).map(|f| (f.body, f.x_body_frame))
+}
+
+/// `spec` on the bodies of `model`.
+fn resolve_loop(model: &Model, spec: &LoopSpec) -> Result<LoopClosure, BuildError> {
+    let place = |link: &str| {
+        link_placement(model, link)
+            .ok_or_else(|| BuildError::UnknownLoopLink { closure: spec.name.clone(), link: link.to_string() })
+    };
+    let (body_a, x_body_link_a) = place(&spec.link_a)?;
+    let (body_b, x_body_link_b) = place(&spec.link_b)?;
+    if body_a == body_b {
+        return Err(BuildError::LoopOnOneBody {
+            closure: spec.name.clone(),
+            link_a: spec.link_a.clone(),
+            link_b: spec.link_b.clone(),
+        });
+    }
+    for (what, x) in [("A", &spec.x_link_a_frame), ("B", &spec.x_link_b_frame)] {
+        finite(format!("the frame {what} origin of loop closure `{}`", spec.name), x.translation.as_slice())?;
+        finite(format!("the frame {what} rotation of loop closure `{}`", spec.name), x.rotation.as_slice())?;
+    }
+    let uses_axis = !matches!(spec.kind, super::LoopKind::Spherical | super::LoopKind::Weld);
+    let axis = if uses_axis {
+        Unit::try_new(spec.axis, 1e-12)
+            .filter(|a| a.iter().all(|c| c.is_finite()))
+            .ok_or(BuildError::ZeroAxis { joint: spec.name.clone(), axis: [spec.axis.x, spec.axis.y, spec.axis.z] })?
+    } else {
+        Vector3::z_axis()
+    };
+    // Any right-handed completion: the rows they give span the same space.
+    let helper = if axis.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let u1 = axis.cross(&helper).normalize();
+    let u2 = axis.cross(&u1);
+    Ok(LoopClosure {
+        spec: spec.clone(),
+        body_a,
+        x_body_a_frame: x_body_link_a * spec.x_link_a_frame,
+        body_b,
+        x_body_b_frame: x_body_link_b * spec.x_link_b_frame,
+        axis,
+        perpendicular: [u1, u2],
+    })
+}
+
+/// `spec` on the coordinates of `model`.
+fn resolve_coupling(model: &Model, spec: &CouplingSpec) -> Result<JointCoupling, BuildError> {
+    let joint = |role: &'static str, name: &str| {
+        let unknown =
+            || BuildError::UnknownCoupledJoint { follower: spec.follower.clone(), role, joint: name.to_string() };
+        let k = model.joints.iter().position(|j| j.name == name).ok_or_else(unknown)?;
+        if !model.joints[k].kind.is_scalar() {
+            let reason = "only joints with one degree of freedom can be coupled";
+            return Err(BuildError::BadCoupling {
+                follower: spec.follower.clone(),
+                leader: spec.leader.clone(),
+                reason,
+            });
+        }
+        Ok(k)
+    };
+    let follower = joint("follower", &spec.follower)?;
+    let leader = joint("leader", &spec.leader)?;
+    if follower == leader {
+        let reason = "a joint cannot follow itself";
+        return Err(BuildError::BadCoupling { follower: spec.follower.clone(), leader: spec.leader.clone(), reason });
+    }
+    finite(format!("the multiplier of the coupling of `{}`", spec.follower), &[spec.multiplier])?;
+    finite(format!("the offset of the coupling of `{}`", spec.follower), &[spec.offset])?;
+    Ok(JointCoupling {
+        spec: spec.clone(),
+        follower: model.idx_v[follower],
+        follower_q: model.idx_q[follower],
+        leader: model.idx_v[leader],
+        leader_q: model.idx_q[leader],
+    })
 }

@@ -2,7 +2,7 @@
 
 use nalgebra::Vector3;
 
-use super::{Frame, FrameKind, Joint};
+use super::{Frame, FrameKind, Joint, JointCoupling, LoopClosure};
 use crate::spatial::SpatialInertia;
 
 /// A robot as a tree of rigid bodies, constant after [`crate::ModelBuilder::build`].
@@ -31,6 +31,8 @@ pub struct Model {
     pub(crate) body_names: Vec<String>,
     pub(crate) inertias: Vec<SpatialInertia>,
     pub(crate) frames: Vec<Frame>,
+    pub(crate) loops: Vec<LoopClosure>,
+    pub(crate) couplings: Vec<JointCoupling>,
 }
 
 impl Model {
@@ -173,6 +175,40 @@ impl Model {
     /// A copy of this model with another gravity [m/s², world frame].
     pub fn with_gravity(&self, gravity: Vector3<f64>) -> Model {
         Model { gravity, ..self.clone() }
+    }
+
+    /// The loop closures: joints of closed kinematic loops that the tree leaves out,
+    /// kept as equality constraints ([`crate::constrained_aba`]).
+    pub fn loops(&self) -> &[LoopClosure] {
+        &self.loops
+    }
+
+    /// The joint couplings (URDF `<mimic>`), kept as equality constraints.
+    pub fn couplings(&self) -> &[JointCoupling] {
+        &self.couplings
+    }
+
+    /// Whether the model has loop closures or couplings: its motion is the tree's
+    /// constrained by them.
+    pub fn has_constraints(&self) -> bool {
+        !self.loops.is_empty() || !self.couplings.is_empty()
+    }
+
+    /// Number of equality-constraint rows: each loop's [`crate::LoopKind::rows`], one
+    /// per coupling (loops first, in order).
+    pub fn n_constraint_rows(&self) -> usize {
+        self.loops.iter().map(|l| l.kind().rows()).sum::<usize>() + self.couplings.len()
+    }
+
+    /// A copy of this model whose coupled joints move independently (`--mimic
+    /// independent`: Pinocchio's default reading of a URDF `<mimic>`).
+    pub fn without_couplings(&self) -> Model {
+        Model { couplings: Vec::new(), ..self.clone() }
+    }
+
+    /// A copy of this model with its loops left open: the spanning tree alone.
+    pub fn without_loops(&self) -> Model {
+        Model { loops: Vec::new(), ..self.clone() }
     }
 
     /// Parent of body `i` (`i ≥ 1`); the world's parent is itself.
