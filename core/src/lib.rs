@@ -60,11 +60,11 @@ pub mod spatial;
 pub mod textbook;
 
 pub use actuator::Actuator;
-pub use constraint::{
-    constrained_aba, constraint_drift, constraint_jacobian, constraint_rank, constraint_residual, project_configuration,
-    project_velocity,
-};
 pub use algorithms::*;
+pub use constraint::{
+    constrained_aba, constraint_drift, constraint_jacobian, constraint_rank, constraint_residual,
+    project_configuration, project_velocity,
+};
 pub use data::Data;
 pub use model::{
     BuildError, Components, CouplingSpec, Frame, FrameKind, Joint, JointCoupling, JointDynamics, JointKind, JointSpec,

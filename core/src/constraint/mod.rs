@@ -23,8 +23,8 @@ mod rows;
 
 use nalgebra::{DMatrix, DVector};
 
-pub use dynamics::{constrained_aba, constraint_rank};
 pub(crate) use dynamics::enforce;
+pub use dynamics::{constrained_aba, constraint_rank};
 pub use min_norm::RANK_TOLERANCE;
 pub use project::{CLOSURE_TOLERANCE, ProjectionError, project_configuration, project_velocity};
 pub use rows::{constraint_drift, constraint_jacobian, constraint_residual, loop_frames};

@@ -13,7 +13,7 @@
 //! for a locked orientation, `log(R_Aᵀ R_B)`. A coupling `q_f = m q_l + o` is the row
 //! `q̇_f − m q̇_l` with residual `q_f − m q_l − o` and no drift.
 
-use nalgebra::{DVector, Rotation3, Vector3};
+use nalgebra::{DVector, Matrix3, Rotation3, Vector3};
 
 use crate::data::Data;
 use crate::model::{Components, LoopClosure, Model};
@@ -59,6 +59,23 @@ fn frame_c(data: &Data, l: &LoopClosure) -> (Transform, Transform) {
     (Transform::new(a.rotation, b.translation), b)
 }
 
+/// [rad] log(R) as a rotation vector, accurate near the identity (where a closure's
+/// locked orientation lives; nalgebra's `scaled_axis` goes through `acos` of the
+/// trace and loses half the digits there).
+fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {
+    // sin θ times the axis, and cos θ.
+    let sin_axis = 0.5 * Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
+    let (sin, cos) = (sin_axis.norm(), 0.5 * (r.trace() - 1.0));
+    if cos < 0.0 {
+        // Beyond a quarter turn: far off the manifold, where precision matters less.
+        return Rotation3::from_matrix_unchecked(*r).scaled_axis();
+    }
+    let theta = sin.atan2(cos);
+    // θ / sin θ → 1 + θ²/6 as θ → 0.
+    let factor = if sin < 1e-8 { 1.0 + theta * theta / 6.0 } else { theta / sin };
+    sin_axis * factor
+}
+
 /// [m or rad] the residual e(q) of every row (zero on the constraint manifold),
 /// written to `data.constraints.residual`. Runs [`forward_kinematics`].
 pub fn constraint_residual<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DVector<f64> {
@@ -71,7 +88,7 @@ pub fn constraint_residual<'a>(model: &Model, data: &'a mut Data, q: &DVector<f6
         let d = a.rotation.transpose() * (b.translation - a.translation);
         row = select(l, l.kind().linear(), &d, out.as_mut_slice(), row);
         let angular = match l.kind().angular() {
-            Components::All => Rotation3::from_matrix_unchecked(r_ab).scaled_axis(),
+            Components::All => rotation_log(&r_ab),
             _ => l.axis.cross(&(r_ab * l.axis.into_inner())),
         };
         row = select(l, l.kind().angular(), &angular, out.as_mut_slice(), row);
@@ -156,7 +173,12 @@ pub(crate) fn fill_drift(model: &Model, data: &mut Data) {
 
 /// The drift γ = J̇ q̇ of the equality rows at (q, q̇), written to
 /// `data.constraints.drift`. Runs [`forward_kinematics_motion`] with q̈ = 0.
-pub fn constraint_drift<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>, qd: &DVector<f64>) -> &'a DVector<f64> {
+pub fn constraint_drift<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+) -> &'a DVector<f64> {
     forward_kinematics_motion(model, data, q, qd, None);
     fill_drift(model, data);
     &data.constraints.drift

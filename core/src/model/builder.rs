@@ -428,12 +428,15 @@ impl ModelBuilder {
         if let Some(name) = duplicate(self.loops.iter().map(|l| l.name.as_str())) {
             return Err(BuildError::DuplicateLoop { name: name.to_string() });
         }
-        model.couplings =
-            self.couplings.iter().map(|spec| resolve_coupling(&model, spec)).collect::<Result<_, _>>()?;
+        model.couplings = self.couplings.iter().map(|spec| resolve_coupling(&model, spec)).collect::<Result<_, _>>()?;
         if let Some(name) = duplicate(self.couplings.iter().map(|c| c.follower.as_str())) {
             let leader = self.couplings.iter().rev().find(|c| c.follower == name).map(|c| c.leader.clone());
             let reason = "it already follows another joint";
-            return Err(BuildError::BadCoupling { follower: name.to_string(), leader: leader.unwrap_or_default(), reason });
+            return Err(BuildError::BadCoupling {
+                follower: name.to_string(),
+                leader: leader.unwrap_or_default(),
+                reason,
+            });
         }
         Ok(model)
     }

@@ -10,6 +10,7 @@
 //! | `scara` | SCARA RRP of thin rods, standard DH | example 5.6, (5.37)–(5.38) |
 //! | `rr_simulink` | the RR arm of `dynamic2dof.m`, joint viscous friction 30 | example 5.7 |
 //! | `cartesian_ppp` | Cartesian PPP robot of 1 kg boxes | exercise BT2 |
+//! | `four_bar` | planar crank-rocker linkage, a closed loop (ours, not the chapter's) | — |
 //!
 //! Every module documents where each parameter comes from; where the chapter gives no
 //! number the value is ours, chosen to be plausible and stated there. Links are named
@@ -20,6 +21,7 @@ use nalgebra::DVector;
 use crate::model::Model;
 
 pub mod cartesian_ppp;
+pub mod four_bar;
 pub mod one_link_geared_arm;
 mod planar_rr;
 pub mod puma560;
@@ -52,8 +54,8 @@ impl BuiltinRobot {
     }
 }
 
-const NAMES: [&str; 7] =
-    ["puma560", "one_link_geared_arm", "rp_arm", "rr_payload", "scara", "rr_simulink", "cartesian_ppp"];
+const NAMES: [&str; 8] =
+    ["puma560", "one_link_geared_arm", "rp_arm", "rr_payload", "scara", "rr_simulink", "cartesian_ppp", "four_bar"];
 
 /// The names [`builtin`] knows (`builtin:NAME` on the command line).
 pub fn names() -> &'static [&'static str] {
@@ -71,6 +73,7 @@ pub fn builtin(name: &str) -> Option<BuiltinRobot> {
         "scara" => Some(scara::robot()),
         "rr_simulink" => Some(rr_simulink::robot()),
         "cartesian_ppp" => Some(cartesian_ppp::robot()),
+        "four_bar" => Some(four_bar::robot()),
         _ => None,
     }
 }

@@ -1,6 +1,7 @@
 //! The right-hand side of the equations of motion (5.26):
-//! (D + r²I_m) q̈ = τ_actuator − F_v q̇ − F_c(q̇) − C q̇ − φ + Jᵀ f_ext,
-//! with the motors' electrical equations and the energy ledger's rates.
+//! (D + r²I_m) q̈ = τ_actuator − F_v q̇ − F_c(q̇) − C q̇ − φ + Jᵀ f_ext + J_cᵀ λ,
+//! with the motors' electrical equations, the loop closures' and couplings' forces J_cᵀ λ
+//! ([`crate::constraint`]) and the energy ledger's rates.
 //!
 //! The state is one flat vector `[q, q̇, i, ledger]` and its rate the tangent vector
 //! `[q̇, q̈, di/dt, ledger rates]` ([`super::layout`]); joints held by static friction
@@ -232,46 +233,56 @@ fn controller_torques(inputs: &Inputs, s: &mut Scratch) {
 
 /// q̈ from the net torques: ABA when nothing is locked; otherwise D(q) with the locked
 /// rows and columns replaced by identity rows (so q̈ = 0 there), factorised in place.
-/// For locked joints `holding` receives the torque their friction or stop supplies.
+/// Loop closures and couplings then correct q̈ ([`crate::constraint`]). For locked
+/// joints `holding` receives the torque their friction or stop supplies.
 fn accelerations(inputs: &Inputs, s: &mut Scratch) {
     let model = inputs.model;
     let n = model.nv();
-    if !inputs.locked.iter().any(|&l| l) {
+    let any_locked = inputs.locked.iter().any(|&l| l);
+    if !any_locked {
         let qdd = if inputs.has_external {
             crate::aba_with_external(model, &mut s.data, &s.q, &s.qd, &s.net, inputs.external)
         } else {
             crate::aba(model, &mut s.data, &s.q, &s.qd, &s.net)
         };
         s.qdd.copy_from(qdd);
+    } else {
+        // bias with external wrenches: RNEA at q̈ = 0.
+        let bias = if inputs.has_external {
+            crate::rnea_with_external(model, &mut s.data, &s.q, &s.qd, &s.zero, inputs.external)
+        } else {
+            crate::rnea(model, &mut s.data, &s.q, &s.qd, &s.zero)
+        };
+        for k in 0..n {
+            s.qdd[k] = s.net[k] - bias[k];
+            s.holding[k] = s.qdd[k];
+        }
+        crate::crba(model, &mut s.data, &s.q);
+        s.mass.copy_from(&s.data.mass_matrix);
+        for k in 0..n {
+            if inputs.locked[k] {
+                s.mass.row_mut(k).fill(0.0);
+                s.mass.column_mut(k).fill(0.0);
+                s.mass[(k, k)] = 1.0;
+                s.qdd[k] = 0.0;
+            }
+        }
+        solve_in_place(&mut s.mass, &mut s.qdd);
+    }
+    if model.has_constraints() {
+        crate::constraint::enforce(model, &mut s.data, &s.q, &s.qd, &mut s.qdd, Some(inputs.locked));
+    }
+    if !any_locked {
         return;
     }
-    // bias with external wrenches: RNEA at q̈ = 0.
-    let bias = if inputs.has_external {
-        crate::rnea_with_external(model, &mut s.data, &s.q, &s.qd, &s.zero, inputs.external)
-    } else {
-        crate::rnea(model, &mut s.data, &s.q, &s.qd, &s.zero)
-    };
-    for k in 0..n {
-        s.qdd[k] = s.net[k] - bias[k];
-        s.holding[k] = s.qdd[k];
-    }
-    crate::crba(model, &mut s.data, &s.q);
-    s.mass.copy_from(&s.data.mass_matrix);
-    for k in 0..n {
-        if inputs.locked[k] {
-            s.mass.row_mut(k).fill(0.0);
-            s.mass.column_mut(k).fill(0.0);
-            s.mass[(k, k)] = 1.0;
-            s.qdd[k] = 0.0;
-        }
-    }
-    solve_in_place(&mut s.mass, &mut s.qdd);
     // Holding torque: what friction (or the stop) must supply so that q̈ₖ = 0:
-    // f = τ − bias − (D q̈)ₖ.
+    // f = τ − bias + (Jᵀ λ)ₖ − (D q̈)ₖ.
+    let constrained = model.has_constraints();
     for k in 0..n {
         if inputs.locked[k] {
             let d_qdd: f64 = (0..n).map(|j| s.data.mass_matrix[(k, j)] * s.qdd[j]).sum();
-            s.holding[k] -= d_qdd;
+            let closure = if constrained { s.data.constraints.forces[k] } else { 0.0 };
+            s.holding[k] -= d_qdd - closure;
         } else {
             s.holding[k] = 0.0;
         }

@@ -89,6 +89,15 @@ pub enum SimError {
         "contact needs a fixed-step integrator (euler or rk4): Dormand–Prince's step-size control does not locate contact events"
     )]
     ContactNeedsFixedStep,
+    /// An initial state that the loop closures or couplings cannot be brought onto
+    /// ([`Simulator::project_state`]).
+    #[error("robot `{robot}`: {source}")]
+    CannotClose {
+        /// The model's name.
+        robot: String,
+        /// Which closure, by how much.
+        source: crate::constraint::ProjectionError,
+    },
     /// The state became NaN or infinite.
     #[error("robot `{robot}`: {what} of joint `{joint}` is {value} at t = {time} s")]
     NotFinite {
@@ -436,6 +445,9 @@ impl Simulator {
             Integrator::Rk4 => self.fixed_step(state, self.dt, true),
             Integrator::DormandPrince { rtol, atol } => self.adaptive_step(state, rtol, atol),
         }
+        if !matches!(self.integrator, Integrator::DormandPrince { .. }) {
+            self.close_constraints(state);
+        }
         self.check_finite(state)
     }
 
@@ -475,6 +487,7 @@ impl Simulator {
         if !self.solve_contacts(state, detector, bodies, k, start) && stopping {
             self.stop_joints(state);
         }
+        self.close_constraints(state);
         self.check_finite(state)
     }
 
@@ -492,6 +505,52 @@ impl Simulator {
     /// Changes the contact solver's settings.
     pub fn set_contact_settings(&mut self, settings: ContactSettings) {
         self.contact.settings = settings;
+    }
+
+    /// Brings `state` onto the loop closures' and couplings' manifold: positions by
+    /// [`crate::project_configuration`], then velocities by [`crate::project_velocity`]
+    /// (each the least change in the kinetic-energy metric). Call it on an initial
+    /// state; [`Self::step`] does it after every step. Returns the largest residual
+    /// left [m or rad]; an error names the closure that cannot close.
+    pub fn project_state(&mut self, state: &mut SimState) -> Result<f64, SimError> {
+        self.check_state(state)?;
+        let model = &self.config.model;
+        let data = &mut self.work.scratch.data;
+        let residual = crate::project_configuration(model, data, &mut state.q)
+            .map_err(|source| SimError::CannotClose { robot: model.name().to_string(), source })?;
+        crate::project_velocity(model, data, &state.q, &mut state.qd);
+        Ok(residual)
+    }
+
+    /// [m or rad] the largest loop-closure or coupling residual of `state` (0 without
+    /// constraints): the `loop_residual` of the simulation's CSV.
+    pub fn constraint_residual(&mut self, state: &SimState) -> f64 {
+        if !self.config.model.has_constraints() {
+            return 0.0;
+        }
+        crate::constraint_residual(&self.config.model, &mut self.work.scratch.data, &state.q).amax()
+    }
+
+    /// [N m or N] the joint-space forces Jᵀ λ the loop closures and couplings applied in
+    /// the last evaluation ([`crate::constraint::ConstraintData::forces`]).
+    pub fn constraint_forces(&self) -> &DVector<f64> {
+        &self.work.scratch.data.constraints.forces
+    }
+
+    /// [N or N m] the multipliers λ of the last evaluation, per equality row
+    /// ([`crate::constraint::ConstraintData::multipliers`]): a coupling's is the
+    /// follower's joint torque or force.
+    pub fn constraint_multipliers(&self) -> &DVector<f64> {
+        &self.work.scratch.data.constraints.multipliers
+    }
+
+    /// Projects the state after a step onto the constraint manifold (drift of one step:
+    /// one or two Gauss–Newton iterations). A state that cannot close is left at the
+    /// nearest configuration; its residual shows in [`Self::constraint_residual`].
+    fn close_constraints(&mut self, state: &mut SimState) {
+        if self.config.model.has_constraints() {
+            let _left_open = self.project_state(state);
+        }
     }
 
     fn check_state(&self, state: &SimState) -> Result<(), SimError> {
@@ -658,6 +717,7 @@ impl Simulator {
                 rejections = 0;
                 self.store(state, h);
                 self.stops_and_sticking(state);
+                self.close_constraints(state);
                 if !clipped {
                     state.step_size = h * factor.min(5.0);
                 }
