@@ -100,6 +100,42 @@ fn hot_algorithms_do_not_allocate() {
 }
 
 #[test]
+fn constrained_dynamics_and_projections_do_not_allocate() {
+    let robot = lagrange::robots::four_bar::robot();
+    let model = &robot.model;
+    let q = robot.default_pose().clone();
+    let (qd, tau) = (nalgebra::DVector::from_vec(vec![1.0, -0.5, 0.3]), nalgebra::DVector::from_element(3, 0.2));
+    let mut data = Data::new(model);
+    let (mut q_open, mut qd_open) = (&q + nalgebra::DVector::from_element(3, 0.01), qd.clone());
+    let checks: Vec<Check> = vec![
+        (
+            "constrained_aba",
+            Box::new(|d| {
+                constrained_aba(model, d, &q, &qd, &tau);
+            }),
+        ),
+        (
+            "constraint rows",
+            Box::new(|d| {
+                constraint_residual(model, d, &q);
+                constraint_jacobian(model, d, &q);
+                constraint_drift(model, d, &q, &qd);
+                constraint_rank(model, d, &q);
+            }),
+        ),
+    ];
+    for (name, run) in &checks {
+        let count = allocations_in(|| run(&mut data));
+        assert_eq!(count, 0, "{name} allocated {count} times");
+    }
+    let count = allocations_in(|| {
+        project_configuration(model, &mut data, &mut q_open).unwrap();
+        project_velocity(model, &mut data, &q_open, &mut qd_open);
+    });
+    assert_eq!(count, 0, "the projections allocated {count} times");
+}
+
+#[test]
 fn simulator_steps_do_not_allocate() {
     use lagrange::simulate::{Integrator, SimState, Simulator};
     let model = random_tree(4, 6);
@@ -116,6 +152,17 @@ fn simulator_steps_do_not_allocate() {
             }
         });
         assert_eq!(count, 0, "{integrator:?} allocated {count} times in 10 steps");
+        // With a closed loop (the state projected after every step).
+        let robot = lagrange::robots::four_bar::robot();
+        let mut sim = Simulator::new(robot.model.clone(), integrator, 1e-3).unwrap();
+        let mut state = SimState::at_rest(robot.default_pose().clone());
+        sim.step(&mut state).unwrap();
+        let count = allocations_in(|| {
+            for _ in 0..10 {
+                sim.step(&mut state).unwrap();
+            }
+        });
+        assert_eq!(count, 0, "{integrator:?} with a loop allocated {count} times in 10 steps");
     }
 }
 

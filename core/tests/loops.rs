@@ -172,7 +172,7 @@ fn random_closed(seed: u64, n_moving: usize, n_loops: usize) -> (Model, DVector<
     let mut data = Data::new(&tree);
     forward_kinematics(&tree, &mut data, &q);
     let links: Vec<&Frame> = tree.frames().iter().filter(|f| f.kind == FrameKind::Link).collect();
-    let mut builder = rebuild(&tree);
+    let mut builder = rebuild(&tree, &[]);
     let mut added = 0;
     while added < n_loops {
         let (la, lb) = (links[r.random_range(0..links.len())], links[r.random_range(0..links.len())]);
@@ -205,9 +205,10 @@ fn random_closed(seed: u64, n_moving: usize, n_loops: usize) -> (Model, DVector<
     (model, q, qd)
 }
 
-/// A builder that rebuilds `model`'s tree (the test's random trees have no fixed
-/// joints' frames to keep apart, so links and joints are enough).
-fn rebuild(model: &Model) -> ModelBuilder {
+/// A builder that rebuilds `model`'s tree and its loops, with `limits` replacing some
+/// joints' limits (the test's models have no
+/// fixed joints' frames to keep apart, so links and joints are enough).
+fn rebuild(model: &Model, limits: &[(&str, PositionLimits)]) -> ModelBuilder {
     let mut b = ModelBuilder::new(model.name());
     b.gravity(model.gravity());
     let frames = model.frames();
@@ -241,9 +242,13 @@ fn rebuild(model: &Model) -> ModelBuilder {
                 joint.axis.into_inner(),
             );
             spec.actuator = joint.actuator;
+            spec.limits = limits.iter().find(|(name, _)| *name == joint.name).map(|(_, l)| *l).or(joint.limits);
             spec
         };
         b.add_joint(spec);
+    }
+    for l in model.loops() {
+        b.add_loop(l.spec.clone());
     }
     b
 }
@@ -400,4 +405,62 @@ fn an_initial_state_too_far_from_closing_is_refused_by_name() {
     let mut state = SimState::new(robot.default_pose() + DVector::from_vec(vec![0.0, 0.01, -0.01]), DVector::zeros(3));
     let residual = sim.project_state(&mut state).unwrap();
     assert!(residual < 1e-13, "{residual:e}");
+}
+
+/// The four-bar with a voltage-driven geared DC motor on the crank, Coulomb and
+/// viscous friction on the coupler joint and enforced stops on the rocker: with every
+/// integrator the loop stays closed and the energy ledger balances
+/// (Δ(K + P + ½ L i²) = electrical − resistive − friction + actuator − impacts).
+#[test]
+fn four_bar_with_motor_friction_and_stops_stays_closed_with_every_integrator() {
+    use lagrange::actuator::{Coulomb, DcMotor};
+    use lagrange::simulate::Command;
+    let robot = lagrange::robots::four_bar::robot();
+    // Stops on the rocker ±0.25 rad about its default angle.
+    let rocker_rest = robot.default_pose()[2];
+    let stops = PositionLimits { lower: rocker_rest - 0.25, upper: rocker_rest + 0.25, enforced: true };
+    let model = rebuild(&robot.model, &[("rocker", stops)]).build().unwrap();
+    let motor = DcMotor::new(1.2, 2e-2, 0.05, 0.05).unwrap();
+    let crank = Actuator { gear_ratio: 20.0, rotor_inertia: 3e-5, motor: Some(motor), ..Actuator::default() };
+    let coupler = Actuator { joint_coulomb: Coulomb::symmetric(0.05), joint_viscous: 0.01, ..Actuator::default() };
+    let model = model.with_actuators(&[crank, coupler, Actuator::default()]);
+    for integrator in
+        [Integrator::SemiImplicitEuler, Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-10, atol: 1e-12 }]
+    {
+        let mut sim = Simulator::new(model.clone(), integrator, 1e-3).unwrap();
+        sim.set_commands(&[Command::Voltage(3.0), Command::Torque(0.0), Command::Torque(0.0)]).unwrap();
+        let mut state = SimState::at_rest(robot.default_pose().clone());
+        sim.project_state(&mut state).unwrap();
+        let stored = |sim: &mut Simulator, s: &SimState| sim.mechanical_energy(s) + sim.magnetic_energy(s);
+        let e0 = stored(&mut sim, &state);
+        let mut worst_residual = 0.0_f64;
+        let (mut lowest, mut highest) = (f64::INFINITY, f64::NEG_INFINITY);
+        for _ in 0..2000 {
+            sim.step(&mut state).unwrap();
+            worst_residual = worst_residual.max(sim.constraint_residual(&state));
+            lowest = lowest.min(state.q[2]);
+            highest = highest.max(state.q[2]);
+        }
+        let e = state.energy;
+        let throughput = e.electrical.abs() + e.resistive + e.friction + e.impacts.abs();
+        let supplied = e.electrical - e.resistive - e.friction + e.actuator_work - e.impacts;
+        let imbalance = stored(&mut sim, &state) - e0 - supplied;
+        eprintln!(
+            "{integrator:?}: residual {worst_residual:.1e} m, rocker in [{lowest:.4}, {highest:.4}] (stops {:.4}, {:.4}), imbalance {imbalance:.1e} J of {throughput:.3} J, {e:?}",
+            stops.lower, stops.upper
+        );
+        assert!(
+            e.impacts > 1e-4 && e.friction > 1e-4 && e.electrical > 1e-3,
+            "{integrator:?}: a line stays idle: {e:?}"
+        );
+        assert!(worst_residual < 1e-9, "{integrator:?}: residual {worst_residual:e} m");
+        assert!(
+            lowest >= stops.lower - 1e-6 && highest <= stops.upper + 1e-6,
+            "{integrator:?}: the rocker leaves its stops: [{lowest}, {highest}]"
+        );
+        // Semi-implicit Euler's first-order error shows in the ledger; the others balance.
+        if integrator != Integrator::SemiImplicitEuler {
+            assert!(imbalance.abs() < 1e-6 * throughput, "{integrator:?}: imbalance {imbalance:e} J of {throughput} J");
+        }
+    }
 }

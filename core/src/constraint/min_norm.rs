@@ -105,9 +105,12 @@ impl Decomposition {
 mod tests {
     use super::*;
 
-    /// A random symmetric PSD matrix of rank `rank` (m × m).
+    /// A pseudo-random symmetric PSD matrix of rank `rank` (m × m), its nonzero
+    /// eigenvalues well above the rank tolerance (B's diagonal dominates).
     fn psd(m: usize, rank: usize, seed: f64) -> DMatrix<f64> {
-        let b = DMatrix::from_fn(m, rank, |i, j| ((i * 13 + j * 7) as f64 * 0.37 + seed).sin());
+        let b = DMatrix::from_fn(m, rank, |i, j| {
+            ((i * 13 + j * 7) as f64 * 0.37 + seed).sin() + 3.0 * (i == j) as u8 as f64
+        });
         &b * b.transpose()
     }
 

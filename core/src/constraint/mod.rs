@@ -27,6 +27,7 @@ pub(crate) use dynamics::enforce;
 pub use dynamics::{constrained_aba, constraint_rank};
 pub use min_norm::RANK_TOLERANCE;
 pub use project::{CLOSURE_TOLERANCE, ProjectionError, project_configuration, project_velocity};
+pub(crate) use project::{project_configuration_holding, project_velocity_holding};
 pub use rows::{constraint_drift, constraint_jacobian, constraint_residual, loop_frames};
 
 use crate::model::Model;

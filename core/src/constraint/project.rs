@@ -48,6 +48,17 @@ pub enum ProjectionError {
 /// [m or rad]. Rows dependent at the solution are left as they are (see
 /// [`CLOSURE_TOLERANCE`]). Allocates nothing.
 pub fn project_configuration(model: &Model, data: &mut Data, q: &mut DVector<f64>) -> Result<f64, ProjectionError> {
+    project_configuration_holding(model, data, q, None)
+}
+
+/// [`project_configuration`] with the `held` velocity coordinates kept where they are
+/// (a joint on its stop).
+pub(crate) fn project_configuration_holding(
+    model: &Model,
+    data: &mut Data,
+    q: &mut DVector<f64>,
+    held: Option<&[bool]>,
+) -> Result<f64, ProjectionError> {
     if !model.has_constraints() {
         return Ok(0.0);
     }
@@ -61,7 +72,7 @@ pub fn project_configuration(model: &Model, data: &mut Data, q: &mut DVector<f64
         previous = residual;
         fill_jacobian(model, data);
         crba(model, data, q);
-        factor(data, None);
+        factor(data, held);
         data.constraints.rhs.copy_from(&data.constraints.residual);
         data.constraints.rhs.neg_mut();
         correct(data);
@@ -98,13 +109,27 @@ fn cannot_close(model: &Model, row: usize, residual: f64) -> ProjectionError {
 /// Removes from `qd` its part that breaks the velocity rows (J q̇ = 0 afterwards), the
 /// smallest change in kinetic energy's metric: q̇ ← q̇ − D⁻¹ Jᵀ A⁺ J q̇. Allocates nothing.
 pub fn project_velocity(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &mut DVector<f64>) {
+    project_velocity_holding(model, data, q, qd, None);
+}
+
+/// [`project_velocity`] with the `held` coordinates' velocities kept (zero for a joint
+/// a stop or static friction holds): with the plastic impulse that stopped them, the
+/// least-change projection onto the held joints and the loops together (projections
+/// onto nested subspaces compose).
+pub(crate) fn project_velocity_holding(
+    model: &Model,
+    data: &mut Data,
+    q: &DVector<f64>,
+    qd: &mut DVector<f64>,
+    held: Option<&[bool]>,
+) {
     if !model.has_constraints() {
         return;
     }
     forward_kinematics(model, data, q);
     fill_jacobian(model, data);
     crba(model, data, q);
-    factor(data, None);
+    factor(data, held);
     let c = &mut data.constraints;
     c.rhs.gemv(-1.0, &c.jacobian, qd, 0.0);
     correct(data);

@@ -546,11 +546,25 @@ impl Simulator {
 
     /// Projects the state after a step onto the constraint manifold (drift of one step:
     /// one or two Gauss–Newton iterations). A state that cannot close is left at the
-    /// nearest configuration; its residual shows in [`Self::constraint_residual`].
+    /// nearest configuration; its residual shows in [`Self::constraint_residual`]. The
+    /// projection only removes kinetic energy (the least-change projection in the
+    /// kinetic-energy metric): what a stop's impulse or a contact gave the loop that it
+    /// cannot take is booked, with the round-off of a smooth step, as `impacts`. Joints
+    /// held after the step keep their positions and zero velocities: with the plastic
+    /// impulse that stopped them this is the least-change projection onto the held
+    /// joints and the loops together.
     fn close_constraints(&mut self, state: &mut SimState) {
-        if self.config.model.has_constraints() {
-            let _left_open = self.project_state(state);
+        if !self.config.model.has_constraints() {
+            return;
         }
+        let before = self.mechanical_energy(state);
+        let model = &self.config.model;
+        // The joints held after the step (on a stop, sticking) stay where they are.
+        let held = Some(self.work.members.as_slice());
+        let data = &mut self.work.scratch.data;
+        let _left_open = crate::constraint::project_configuration_holding(model, data, &mut state.q, held);
+        crate::constraint::project_velocity_holding(model, data, &state.q, &mut state.qd, held);
+        state.energy.impacts += before - self.mechanical_energy(state);
     }
 
     fn check_state(&self, state: &SimState) -> Result<(), SimError> {
