@@ -720,6 +720,92 @@ fn normalised_axis(spec: &JointSpec) -> Result<Unit<Vector3<f64>>, BuildError> {
     Ok(Unit::new_normalize(spec.axis))
 }
 
+/// The first name that appears twice.
+fn duplicate<'a>(names: impl Iterator<Item = &'a str>) -> Option<&'a str> {
+    let mut seen = std::collections::HashSet::new();
+    names.into_iter().find(|n| !seen.insert(*n))
+}
+
+/// The body carrying link `link` and the link's placement in it.
+fn link_placement(model: &Model, link: &str) -> Option<(usize, Transform)> {
+    model.frames.iter().find(|f| f.kind == FrameKind::Link && f.name == link).map(|f| (f.body, f.x_body_frame))
+}
+
+/// `spec` on the bodies of `model`.
+fn resolve_loop(model: &Model, spec: &LoopSpec) -> Result<LoopClosure, BuildError> {
+    let place = |link: &str| {
+        link_placement(model, link)
+            .ok_or_else(|| BuildError::UnknownLoopLink { closure: spec.name.clone(), link: link.to_string() })
+    };
+    let (body_a, x_body_link_a) = place(&spec.link_a)?;
+    let (body_b, x_body_link_b) = place(&spec.link_b)?;
+    if body_a == body_b {
+        return Err(BuildError::LoopOnOneBody {
+            closure: spec.name.clone(),
+            link_a: spec.link_a.clone(),
+            link_b: spec.link_b.clone(),
+        });
+    }
+    for (what, x) in [("A", &spec.x_link_a_frame), ("B", &spec.x_link_b_frame)] {
+        finite(format!("the frame {what} origin of loop closure `{}`", spec.name), x.translation.as_slice())?;
+        finite(format!("the frame {what} rotation of loop closure `{}`", spec.name), x.rotation.as_slice())?;
+    }
+    let uses_axis = !matches!(spec.kind, super::LoopKind::Spherical | super::LoopKind::Weld);
+    let axis = if uses_axis {
+        Unit::try_new(spec.axis, 1e-12)
+            .filter(|a| a.iter().all(|c| c.is_finite()))
+            .ok_or(BuildError::ZeroAxis { joint: spec.name.clone(), axis: [spec.axis.x, spec.axis.y, spec.axis.z] })?
+    } else {
+        Vector3::z_axis()
+    };
+    // Any right-handed completion: the rows they give span the same space.
+    let helper = if axis.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+    let u1 = axis.cross(&helper).normalize();
+    let u2 = axis.cross(&u1);
+    Ok(LoopClosure {
+        spec: spec.clone(),
+        body_a,
+        x_body_a_frame: x_body_link_a * spec.x_link_a_frame,
+        body_b,
+        x_body_b_frame: x_body_link_b * spec.x_link_b_frame,
+        axis,
+        perpendicular: [u1, u2],
+    })
+}
+
+/// `spec` on the coordinates of `model`.
+fn resolve_coupling(model: &Model, spec: &CouplingSpec) -> Result<JointCoupling, BuildError> {
+    let joint = |role: &'static str, name: &str| {
+        let unknown =
+            || BuildError::UnknownCoupledJoint { follower: spec.follower.clone(), role, joint: name.to_string() };
+        let k = model.joints.iter().position(|j| j.name == name).ok_or_else(unknown)?;
+        if !model.joints[k].kind.is_scalar() {
+            let reason = "only joints with one degree of freedom can be coupled";
+            return Err(BuildError::BadCoupling {
+                follower: spec.follower.clone(),
+                leader: spec.leader.clone(),
+                reason,
+            });
+        }
+        Ok(k)
+    };
+    let follower = joint("follower", &spec.follower)?;
+    let leader = joint("leader", &spec.leader)?;
+    if follower == leader {
+        let reason = "a joint cannot follow itself";
+        return Err(BuildError::BadCoupling { follower: spec.follower.clone(), leader: spec.leader.clone(), reason });
+    }
+    finite(format!("the multiplier of the coupling of `{}`", spec.follower), &[spec.multiplier])?;
+    finite(format!("the offset of the coupling of `{}`", spec.follower), &[spec.offset])?;
+    Ok(JointCoupling {
+        spec: spec.clone(),
+        follower: model.idx_v[follower],
+        follower_q: model.idx_q[follower],
+        leader: model.idx_v[leader],
+        leader_q: model.idx_q[leader],
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -872,90 +958,4 @@ mod tests {
         b.gravity(Vector3::new(0.0, f64::NAN, 0.0));
         assert_eq!(b.build().unwrap_err().to_string(), "the gravity is NaN, expected a finite number");
     }
-}
-
-/// The first name that appears twice.
-fn duplicate<'a>(names: impl Iterator<Item = &'a str>) -> Option<&'a str> {
-    let mut seen = std::collections::HashSet::new();
-    names.into_iter().find(|n| !seen.insert(*n))
-}
-
-/// The body carrying link `link` and the link's placement in it.
-fn link_placement(model: &Model, link: &str) -> Option<(usize, Transform)> {
-    model.frames.iter().find(|f| f.kind == FrameKind::Link && f.name == link).map(|f| (f.body, f.x_body_frame))
-}
-
-/// `spec` on the bodies of `model`.
-fn resolve_loop(model: &Model, spec: &LoopSpec) -> Result<LoopClosure, BuildError> {
-    let place = |link: &str| {
-        link_placement(model, link)
-            .ok_or_else(|| BuildError::UnknownLoopLink { closure: spec.name.clone(), link: link.to_string() })
-    };
-    let (body_a, x_body_link_a) = place(&spec.link_a)?;
-    let (body_b, x_body_link_b) = place(&spec.link_b)?;
-    if body_a == body_b {
-        return Err(BuildError::LoopOnOneBody {
-            closure: spec.name.clone(),
-            link_a: spec.link_a.clone(),
-            link_b: spec.link_b.clone(),
-        });
-    }
-    for (what, x) in [("A", &spec.x_link_a_frame), ("B", &spec.x_link_b_frame)] {
-        finite(format!("the frame {what} origin of loop closure `{}`", spec.name), x.translation.as_slice())?;
-        finite(format!("the frame {what} rotation of loop closure `{}`", spec.name), x.rotation.as_slice())?;
-    }
-    let uses_axis = !matches!(spec.kind, super::LoopKind::Spherical | super::LoopKind::Weld);
-    let axis = if uses_axis {
-        Unit::try_new(spec.axis, 1e-12)
-            .filter(|a| a.iter().all(|c| c.is_finite()))
-            .ok_or(BuildError::ZeroAxis { joint: spec.name.clone(), axis: [spec.axis.x, spec.axis.y, spec.axis.z] })?
-    } else {
-        Vector3::z_axis()
-    };
-    // Any right-handed completion: the rows they give span the same space.
-    let helper = if axis.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
-    let u1 = axis.cross(&helper).normalize();
-    let u2 = axis.cross(&u1);
-    Ok(LoopClosure {
-        spec: spec.clone(),
-        body_a,
-        x_body_a_frame: x_body_link_a * spec.x_link_a_frame,
-        body_b,
-        x_body_b_frame: x_body_link_b * spec.x_link_b_frame,
-        axis,
-        perpendicular: [u1, u2],
-    })
-}
-
-/// `spec` on the coordinates of `model`.
-fn resolve_coupling(model: &Model, spec: &CouplingSpec) -> Result<JointCoupling, BuildError> {
-    let joint = |role: &'static str, name: &str| {
-        let unknown =
-            || BuildError::UnknownCoupledJoint { follower: spec.follower.clone(), role, joint: name.to_string() };
-        let k = model.joints.iter().position(|j| j.name == name).ok_or_else(unknown)?;
-        if !model.joints[k].kind.is_scalar() {
-            let reason = "only joints with one degree of freedom can be coupled";
-            return Err(BuildError::BadCoupling {
-                follower: spec.follower.clone(),
-                leader: spec.leader.clone(),
-                reason,
-            });
-        }
-        Ok(k)
-    };
-    let follower = joint("follower", &spec.follower)?;
-    let leader = joint("leader", &spec.leader)?;
-    if follower == leader {
-        let reason = "a joint cannot follow itself";
-        return Err(BuildError::BadCoupling { follower: spec.follower.clone(), leader: spec.leader.clone(), reason });
-    }
-    finite(format!("the multiplier of the coupling of `{}`", spec.follower), &[spec.multiplier])?;
-    finite(format!("the offset of the coupling of `{}`", spec.follower), &[spec.offset])?;
-    Ok(JointCoupling {
-        spec: spec.clone(),
-        follower: model.idx_v[follower],
-        follower_q: model.idx_q[follower],
-        leader: model.idx_v[leader],
-        leader_q: model.idx_q[leader],
-    })
 }
