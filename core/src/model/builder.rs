@@ -438,6 +438,10 @@ impl ModelBuilder {
                 reason,
             });
         }
+        if let Some(c) = self.couplings.iter().find(|c| self.couplings.iter().any(|f| f.follower == c.leader)) {
+            let reason = "the leader follows a joint itself; couple both to that joint";
+            return Err(BuildError::BadCoupling { follower: c.follower.clone(), leader: c.leader.clone(), reason });
+        }
         Ok(model)
     }
 
@@ -847,6 +851,143 @@ mod tests {
         let jtool = m.frames()[tool].parent.unwrap();
         assert_eq!(m.frames()[jtool].name, "jtool");
         assert_eq!(m.frames()[m.frames()[jtool].parent.unwrap()].name, "b1");
+    }
+
+    /// base → a, base → b, b → c (three revolutes about z).
+    fn three_arms() -> ModelBuilder {
+        let mut b = ModelBuilder::new("arms");
+        for l in ["base", "a", "b", "c", "tool"] {
+            b.add_link(l, unit_mass(Vector3::zeros()));
+        }
+        b.add_joint(joint("ja", REV, "base", "a"))
+            .add_joint(joint("jb", REV, "base", "b"))
+            .add_joint(joint("jc", REV, "b", "c"))
+            .add_joint(joint("jtool", JointType::Fixed, "c", "tool"));
+        b
+    }
+
+    fn closure(name: &str, a: &str, b: &str, kind: super::super::LoopKind) -> LoopSpec {
+        let x = Transform::from_translation(Vector3::new(0.2, 0.0, 0.0));
+        LoopSpec {
+            name: name.into(),
+            link_a: a.into(),
+            x_link_a_frame: x,
+            link_b: b.into(),
+            x_link_b_frame: x,
+            kind,
+            axis: Vector3::z(),
+        }
+    }
+
+    fn coupling(follower: &str, leader: &str) -> CouplingSpec {
+        CouplingSpec { follower: follower.into(), leader: leader.into(), multiplier: -2.0, offset: 0.1 }
+    }
+
+    #[test]
+    fn loops_and_couplings_resolve_to_bodies_and_coordinates() {
+        use super::super::LoopKind;
+        let mut b = three_arms();
+        // Frame B on the fixed `tool`, merged into c's body 1 m out.
+        b.add_loop(closure("close", "a", "tool", LoopKind::Revolute)).add_coupling(coupling("jc", "ja"));
+        let m = b.build().unwrap();
+        let l = &m.loops()[0];
+        assert_eq!((l.body_a, l.body_b), (1, 3));
+        assert_eq!(l.x_body_b_frame.translation, Vector3::new(1.2, 0.0, 0.0));
+        assert_eq!(l.axis.into_inner(), Vector3::z());
+        assert!(l.perpendicular.iter().all(|u| u.dot(&l.axis).abs() < 1e-15 && (u.norm() - 1.0).abs() < 1e-15));
+        assert!((l.perpendicular[0].cross(&l.perpendicular[1]) - l.axis.into_inner()).norm() < 1e-15);
+        let c = &m.couplings()[0];
+        assert_eq!((c.follower, c.leader, c.follower_q, c.leader_q), (2, 0, 2, 0));
+        assert_eq!(m.n_constraint_rows(), 5 + 1);
+        assert!(m.has_constraints() && m.without_loops().without_couplings().n_constraint_rows() == 0);
+    }
+
+    #[test]
+    fn bad_loops_and_couplings_are_rejected_with_names() {
+        use super::super::LoopKind;
+        let cases: Vec<(ModelBuilder, &str)> = vec![
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_loop(closure("l", "a", "nowhere", LoopKind::Weld));
+                    b
+                },
+                "link `nowhere`",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_loop(closure("l", "c", "tool", LoopKind::Weld));
+                    b
+                },
+                "one rigid body",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_loop(closure("l", "a", "c", LoopKind::Spherical)).add_loop(closure(
+                        "l",
+                        "a",
+                        "b",
+                        LoopKind::Weld,
+                    ));
+                    b
+                },
+                "two loop closures are called `l`",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_loop(LoopSpec { axis: Vector3::zeros(), ..closure("l", "a", "c", LoopKind::Revolute) });
+                    b
+                },
+                "cannot be normalised",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_coupling(coupling("jc", "nope"));
+                    b
+                },
+                "leader joint `nope`",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_coupling(coupling("jtool", "ja"));
+                    b
+                },
+                "follower joint `jtool`",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_coupling(coupling("ja", "ja"));
+                    b
+                },
+                "cannot follow itself",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_coupling(coupling("jc", "ja")).add_coupling(coupling("jc", "jb"));
+                    b
+                },
+                "already follows",
+            ),
+            (
+                {
+                    let mut b = three_arms();
+                    b.add_coupling(coupling("jc", "jb")).add_coupling(coupling("jb", "ja"));
+                    b
+                },
+                "the leader follows",
+            ),
+        ];
+        for (b, expected) in cases {
+            let message = b.build().map(|_| ()).expect_err(expected).to_string();
+            assert!(message.contains(expected), "{message:?} should say {expected:?}");
+        }
     }
 
     fn two_links() -> ModelBuilder {
