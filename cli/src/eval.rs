@@ -2,6 +2,12 @@
 //! actuators in the Robotics Toolbox's conventions (`mass_matrix`, `rnea`, `aba`
 //! include the armature r² I_m; `rnea`, `aba` the actuators' friction; `bias`,
 //! `gravity`, `coriolis_matrix` never friction).
+//!
+//! A model with loop closures adds, per state, `constrained_aba` (q̈ with the loops
+//! closed), `constraint_forces` (Jᵀ λ) and `loop_residual`; the tree's quantities stay
+//! as they are. With `--mimic coupled` (the default is `independent`, Pinocchio's) the
+//! output is the reduced model of [`crate::eval_reduction`]: `joint_names` without the
+//! followers, `dof` their count, and `follower_forces` per state.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Read;
@@ -11,6 +17,7 @@ use lagrange::{Data, Model};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
+use crate::eval_reduction::Reduction;
 use crate::friction_args::FrictionArgs;
 use crate::source::{self, LoadArgs};
 
@@ -46,6 +53,12 @@ struct Output {
     /// The joints after the free-flyer's block, in the order of the vectors.
     joint_names: Vec<String>,
     gravity: [f64; 3],
+    /// The loop closures, when the model has some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    loops: Vec<String>,
+    /// The coupled joints left out of the vectors (`--mimic coupled`).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    followers: Vec<String>,
     results: Vec<StateResult>,
 }
 
@@ -59,6 +72,18 @@ struct StateResult {
     coriolis_matrix: Vec<Vec<f64>>,
     kinetic_energy: f64,
     potential_energy: f64,
+    /// [rad/s² or m/s²] q̈ with the loops closed (models with loops).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    constrained_aba: Option<Vec<f64>>,
+    /// [N m or N] Jᵀ λ, the joint forces the loop closures apply.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    constraint_forces: Option<Vec<f64>>,
+    /// [m or rad] the state's largest closure residual (0 on the manifold).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    loop_residual: Option<f64>,
+    /// [N m or N] each follower's joint force holding it to its leader (`--mimic coupled`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    follower_forces: Option<Vec<f64>>,
 }
 
 /// What is wrong with a states file.
@@ -158,7 +183,8 @@ pub fn run(
         message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
     })?;
     warn_ignored(&file, &path);
-    let order = Order::new(model, joint_order(model, file.joint_names.as_deref(), &path)?);
+    let reduction = Reduction::new(model);
+    let order = Order::new(model, joint_order(model, reduction.as_ref(), file.joint_names.as_deref(), &path)?);
     let mut data = Data::new(model);
     let mut results = Vec::with_capacity(file.states.len());
     for (index, state) in file.states.iter().enumerate() {
@@ -166,21 +192,33 @@ pub fn run(
             to_model_order(values, &order.v, DVector::zeros(model.nv()), &path, index, field)
         };
         let neutral = lagrange::configuration::neutral(model);
-        let q = to_model_order(&state.q, &order.q, neutral, &path, index, "q")?;
+        let mut q = to_model_order(&state.q, &order.q, neutral, &path, index, "q")?;
         check_quaternions(model, &order, &q, &path, index)?;
-        let qd = vector("qd", &state.qd)?;
-        let qdd = vector("qdd", &state.qdd)?;
+        let (mut qd, mut qdd) = (vector("qd", &state.qd)?, vector("qdd", &state.qdd)?);
         let tau = vector("tau", &state.tau)?;
-        results.push(evaluate(model, &mut data, &order.v, &q, &qd, &qdd, &tau, urdf_dynamics));
+        if let Some(r) = &reduction {
+            r.expand_configuration(&mut q);
+            r.expand_velocity(&mut qd);
+            r.expand_velocity(&mut qdd);
+        }
+        warn_open(model, &mut data, &q, &path, index);
+        let input = Input { q: &q, qd: &qd, qdd: &qdd, tau: &tau };
+        results.push(evaluate(model, &mut data, &order.v, &input, reduction.as_ref(), urdf_dynamics));
     }
     let g = model.gravity();
     let output = Output {
         model: loaded.name.clone(),
-        dof: model.nv(),
-        nq: model.nq(),
-        nv: model.nv(),
+        dof: order.v.len(),
+        nq: order.q.len(),
+        nv: order.v.len(),
         joint_names: order.joints.iter().map(|&k| model.joints()[k].name.clone()).collect(),
         gravity: [g.x, g.y, g.z],
+        loops: model.loops().iter().map(|l| l.name().to_string()).collect(),
+        followers: if reduction.is_some() {
+            model.couplings().iter().map(|c| c.spec.follower.clone()).collect()
+        } else {
+            Vec::new()
+        },
         results,
     };
     let stdout = std::io::stdout().lock();
@@ -191,6 +229,20 @@ pub fn run(
     }
     println!();
     Ok(())
+}
+
+/// Warns when state `index`'s configuration leaves a loop closure open (its
+/// `constrained_aba` is then that of an open configuration).
+fn warn_open(model: &Model, data: &mut Data, q: &DVector<f64>, path: &str, index: usize) {
+    if model.loops().is_empty() {
+        return;
+    }
+    let residual = lagrange::constraint_residual(model, data, q).amax();
+    if residual > lagrange::constraint::CLOSURE_TOLERANCE {
+        eprintln!(
+            "warning: {path}: state {index}: q leaves the loops open by {residual:.3e} (m or rad); constrained_aba is that of the open configuration"
+        );
+    }
 }
 
 /// Names the fields of the states file that `eval` does not read.
@@ -216,24 +268,31 @@ fn read_states(path: &Path) -> std::io::Result<String> {
 
 /// The joints the file's `joint_names` lists: every joint but a free-flyer root,
 /// whose block always comes first.
-fn listed_joints(model: &Model) -> std::ops::Range<usize> {
-    usize::from(model.has_floating_base())..model.n_joints()
+fn listed_joints(model: &Model, reduction: Option<&Reduction>) -> Vec<usize> {
+    let follows = |k: usize| reduction.is_some_and(|r| r.is_follower(model.idx_v(k)));
+    (usize::from(model.has_floating_base())..model.n_joints()).filter(|&k| !follows(k)).collect()
 }
 
 /// The model's joint indices in the file's order (`joint_names`, else the model's),
 /// without the free-flyer root.
-fn joint_order(model: &Model, names: Option<&[String]>, path: &str) -> Result<Vec<usize>, EvalError> {
-    let listed = listed_joints(model);
+fn joint_order(
+    model: &Model,
+    reduction: Option<&Reduction>,
+    names: Option<&[String]>,
+    path: &str,
+) -> Result<Vec<usize>, EvalError> {
+    let listed = listed_joints(model, reduction);
     let Some(names) = names else {
-        return Ok(listed.collect());
+        return Ok(listed);
     };
-    let model_joints = || listed_joints(model).map(|k| model.joints()[k].name.clone()).collect();
+    let model_joints = || listed.iter().map(|&k| model.joints()[k].name.clone()).collect();
     let problem =
         |problem: String| EvalError::JointNames { path: path.to_string(), problem, model_joints: model_joints() };
     let mut order = Vec::with_capacity(names.len());
     for name in names {
         let index = model.joint_index(name).filter(|k| listed.contains(k)).ok_or_else(|| {
-            problem(format!("names `{name}`, which is not a moving joint of the model after the root"))
+            let what = if reduction.is_some() { " (nor a coupled follower)" } else { "" };
+            problem(format!("names `{name}`, which is not a moving joint of the model after the root{what}"))
         })?;
         if order.contains(&index) {
             return Err(problem(format!("names `{name}` twice")));
@@ -242,7 +301,7 @@ fn joint_order(model: &Model, names: Option<&[String]>, path: &str) -> Result<Ve
     }
     if order.len() != listed.len() {
         let missing: Vec<String> =
-            listed.filter(|k| !order.contains(k)).map(|k| model.joints()[k].name.clone()).collect();
+            listed.iter().filter(|k| !order.contains(k)).map(|&k| model.joints()[k].name.clone()).collect();
         return Err(problem(format!("lacks {}", missing.join(", "))));
     }
     Ok(order)
@@ -261,7 +320,7 @@ struct Order {
 
 impl Order {
     fn new(model: &Model, joints: Vec<usize>) -> Self {
-        let root = listed_joints(model).start;
+        let root = usize::from(model.has_floating_base());
         let (mut v, mut q) = (Vec::with_capacity(model.nv()), Vec::with_capacity(model.nq()));
         for k in (0..root).chain(joints.iter().copied()) {
             let kind = model.joints()[k].kind;
@@ -323,38 +382,73 @@ fn check_quaternions(
     Ok(())
 }
 
+/// One state, in the model's full coordinates (followers expanded).
+struct Input<'a> {
+    q: &'a DVector<f64>,
+    qd: &'a DVector<f64>,
+    qdd: &'a DVector<f64>,
+    tau: &'a DVector<f64>,
+}
+
 /// Every quantity of the contract at one state. Friction (the actuators', and the
 /// URDF's `<dynamics>` when `urdf_dynamics`) enters `rnea` and `aba` only, with the
 /// Robotics Toolbox's sign: `rnea` = D q̈ + C q̇ + φ + friction(q̇) and `aba` solves
-/// that equation for q̈. The armature r² I_m is in D(q) itself.
-#[allow(clippy::too_many_arguments)]
+/// that equation for q̈. The armature r² I_m is in D(q) itself. With a `reduction`
+/// every vector and matrix is the reduced model's.
 fn evaluate(
     model: &Model,
     data: &mut Data,
     order: &[usize],
-    q: &DVector<f64>,
-    qd: &DVector<f64>,
-    qdd: &DVector<f64>,
-    tau: &DVector<f64>,
+    input: &Input,
+    reduction: Option<&Reduction>,
     urdf_dynamics: bool,
 ) -> StateResult {
+    let Input { q, qd, qdd, tau } = *input;
     let friction = friction(model, qd, urdf_dynamics);
     let rnea = lagrange::rnea(model, data, q, qd, qdd) + &friction;
     let mass_matrix = lagrange::crba(model, data, q).clone();
     let bias = lagrange::bias(model, data, q, qd).clone();
     let gravity = lagrange::gravity_vector(model, data, q).clone();
-    let aba = lagrange::aba(model, data, q, qd, &(tau - &friction)).clone();
     let coriolis = lagrange::coriolis_matrix(model, data, q, qd).clone();
-    StateResult {
-        rnea: reorder(&rnea, order),
-        mass_matrix: reorder_matrix(&mass_matrix, order),
-        bias: reorder(&bias, order),
-        gravity: reorder(&gravity, order),
+    let (vector, matrix) = (
+        |v: &DVector<f64>| reorder(&reduction.map_or_else(|| v.clone(), |r| r.reduce_vector(v)), order),
+        |m: &DMatrix<f64>| reorder_matrix(&reduction.map_or_else(|| m.clone(), |r| r.reduce_matrix(m)), order),
+    );
+    let aba = match reduction {
+        None => lagrange::aba(model, data, q, qd, &(tau - &friction)).clone(),
+        Some(r) => r.solve(&r.reduce_matrix(&mass_matrix), &(tau - r.reduce_vector(&(&bias + &friction)))),
+    };
+    let mut result = StateResult {
+        rnea: vector(&rnea),
+        mass_matrix: matrix(&mass_matrix),
+        bias: vector(&bias),
+        gravity: vector(&gravity),
         aba: reorder(&aba, order),
-        coriolis_matrix: reorder_matrix(&coriolis, order),
+        coriolis_matrix: matrix(&coriolis),
         kinetic_energy: lagrange::kinetic_energy(model, data, q, qd),
         potential_energy: lagrange::potential_energy(model, data, q),
+        constrained_aba: None,
+        constraint_forces: None,
+        loop_residual: None,
+        follower_forces: None,
+    };
+    if model.has_constraints() {
+        // The couplings are rows too: q̈ = G q̈_r, and Gᵀ Jᵀ λ keeps the loops' forces only.
+        let qdd = lagrange::constrained_aba(model, data, q, qd, &(tau - &friction)).clone();
+        let forces = data.constraints.forces.clone();
+        let couplings = model.couplings().len();
+        let multipliers = &data.constraints.multipliers;
+        let follower_forces = multipliers.rows(multipliers.len() - couplings, couplings).iter().copied().collect();
+        if !model.loops().is_empty() {
+            result.constrained_aba = Some(reorder(&qdd, order));
+            result.constraint_forces = Some(vector(&forces));
+            result.loop_residual = Some(lagrange::constraint_residual(model, data, q).amax());
+        }
+        if reduction.is_some() {
+            result.follower_forces = Some(follower_forces);
+        }
     }
+    result
 }
 
 /// [N m or N] the joint-side friction torque at joint speeds `qd`: each actuator's

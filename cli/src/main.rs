@@ -7,6 +7,7 @@ mod compare_rapier;
 mod compare_scene;
 mod convert;
 mod eval;
+mod eval_reduction;
 mod font;
 mod friction_args;
 mod inspect;

@@ -146,7 +146,8 @@ pub fn run(model_path: &Path, args: &SimulateArgs, load: &LoadArgs) -> Result<()
     if args.friction.no_friction {
         sim = sim.without_source_friction();
     }
-    let state = initial_state(&loaded, &args.initial)?;
+    let mut state = initial_state(&loaded, &args.initial)?;
+    close_loops(&mut sim, &mut state)?;
     let mut scene = Scene::new(&args.scene, &loaded, sim, state)?;
     let steps = (args.duration / args.dt).round() as u64;
     let (sim, state) = scene.robot();
@@ -236,6 +237,26 @@ fn initial_state(loaded: &Description, specs: &[String]) -> Result<SimState, Sim
         }
     }
     Ok(SimState::new(q, qd))
+}
+
+/// Brings the initial state onto the loop closures and couplings, saying so when it
+/// moves it (an error names a closure that cannot close).
+fn close_loops(sim: &mut Simulator, state: &mut SimState) -> Result<(), SimulateError> {
+    if !sim.model().has_constraints() {
+        return Ok(());
+    }
+    let open = sim.constraint_residual(state);
+    let before = state.q.clone();
+    let left = sim.project_state(state)?;
+    let mut moved = DVector::zeros(sim.model().nv());
+    lagrange::configuration::difference(sim.model(), before.as_slice(), state.q.as_slice(), moved.as_mut_slice());
+    if open > 1e-9 {
+        eprintln!(
+            "note: the initial state left the loop closures or couplings open by {open:.3e}; projected onto them (q moved by {:.3e}, {left:.1e} left)",
+            moved.amax()
+        );
+    }
+    Ok(())
 }
 
 /// A few lines on stderr: where the robot ended and where its energy went.

@@ -44,6 +44,12 @@ pub struct Trajectory {
     pub has_motors: bool,
     /// Per sample, the robot's contacts, when it is in a world (`None` alone).
     pub contacts: Option<Vec<ContactSample>>,
+    /// The coupled joints (URDF `<mimic>` followers), in the model's coupling order.
+    pub followers: Vec<String>,
+    /// [N m or N] per sample, each follower's joint force holding it to its leader.
+    pub follower_force: Vec<Vec<f64>>,
+    /// [m or rad] per sample, the largest loop-closure residual, when the model has loops.
+    pub loop_residual: Option<Vec<f64>>,
 }
 
 impl Trajectory {
@@ -55,6 +61,8 @@ impl Trajectory {
             q_names: sim.model().configuration_names(),
             v_names: sim.model().velocity_names(),
             has_motors: sim.actuators().iter().any(|a| a.motor.is_some()),
+            followers: sim.model().couplings().iter().map(|c| c.spec.follower.clone()).collect(),
+            loop_residual: (!sim.model().loops().is_empty()).then(Vec::new),
             ..Self::default()
         }
     }
@@ -71,12 +79,20 @@ impl Trajectory {
         self.qd.push(state.qd.iter().copied().collect());
         self.tau.push(sim.applied_torque().iter().copied().collect());
         self.current.push(sim.motor_current().iter().copied().collect());
+        let multipliers = sim.constraint_multipliers();
+        let couplings = self.followers.len();
+        self.follower_force.push(multipliers.rows(multipliers.len() - couplings, couplings).iter().copied().collect());
         self.mechanical_energy.push(sim.mechanical_energy(state));
+        if let Some(residual) = &mut self.loop_residual {
+            residual.push(sim.constraint_residual(state));
+        }
     }
 
     /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:` (and
-    /// `current:`) per velocity coordinate, then `energy` (and `contacts`, the number
-    /// of contact points, and `penetration` \[m\], the deepest, in a world).
+    /// `current:`) per velocity coordinate, `coupling:` per coupled follower (its
+    /// holding force [N m or N]), then `energy` (and `contacts`, the number of contact
+    /// points, and `penetration` \[m\], the deepest, in a world; and `loop_residual`
+    /// [m or rad], the largest closure error, for a model with loops).
     pub fn to_csv(&self) -> String {
         let mut out = String::from("time");
         for j in &self.q_names {
@@ -87,13 +103,18 @@ impl Trajectory {
                 out.push_str(&format!(",{prefix}:{j}"));
             }
         }
-        out.push_str(if self.contacts.is_some() { ",energy,contacts,penetration\n" } else { ",energy\n" });
+        for f in &self.followers {
+            out.push_str(&format!(",coupling:{f}"));
+        }
+        out.push_str(if self.contacts.is_some() { ",energy,contacts,penetration" } else { ",energy" });
+        out.push_str(if self.loop_residual.is_some() { ",loop_residual\n" } else { "\n" });
         for s in 0..self.time.len() {
             out.push_str(&format!("{}", self.time[s]));
             let mut groups = vec![&self.q[s], &self.qd[s], &self.tau[s]];
             if self.has_motors {
                 groups.push(&self.current[s]);
             }
+            groups.push(&self.follower_force[s]);
             for group in groups {
                 for v in group {
                     out.push_str(&format!(",{v}"));
@@ -102,6 +123,9 @@ impl Trajectory {
             out.push_str(&format!(",{}", self.mechanical_energy[s]));
             if let Some(contacts) = &self.contacts {
                 out.push_str(&format!(",{},{}", contacts[s].count, contacts[s].penetration));
+            }
+            if let Some(residual) = &self.loop_residual {
+                out.push_str(&format!(",{}", residual[s]));
             }
             out.push('\n');
         }
