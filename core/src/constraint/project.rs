@@ -27,9 +27,9 @@ pub const CLOSURE_TOLERANCE: f64 = 1e-5;
 /// Why a configuration could not be brought onto the constraint manifold.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ProjectionError {
-    /// The nearest configuration still leaves a row open.
+    /// The projection still leaves a row open.
     #[error(
-        "{what} `{name}` cannot close: the nearest configuration leaves it open by {residual:.3e} {unit} (more than {CLOSURE_TOLERANCE:e}); its two frames are too far apart, or its constraint is not one the mechanism can meet"
+        "{what} `{name}` cannot close: projecting onto it leaves it open by {residual:.3e} {unit} (more than {CLOSURE_TOLERANCE:e}); its two frames are too far apart for the mechanism to bring together, or the state is far from any closed one"
     )]
     CannotClose {
         /// `loop closure` or `coupling of`.
