@@ -44,7 +44,7 @@ pub(crate) fn coordinate_index(kind: JointKind) -> usize {
 
 /// A rotation whose first column is the unit `axis` (the other two complete a
 /// right-handed frame).
-fn frame_with_x_along(axis: &Vector3<f64>) -> Matrix3<f64> {
+pub(crate) fn frame_with_x_along(axis: &Vector3<f64>) -> Matrix3<f64> {
     let x = axis.normalize();
     // The world axis least aligned with x gives a well-conditioned perpendicular.
     let helper = if x.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };

@@ -101,6 +101,7 @@
 
 #![warn(missing_docs)]
 
+mod closure;
 mod colliders;
 pub mod collision;
 pub mod compare;
@@ -116,6 +117,9 @@ mod robot;
 pub mod scene;
 pub mod world;
 
+pub use closure::{
+    LOOP_DAMPING_RATIO, LOOP_NATURAL_FREQUENCY, LOOP_PGS_ITERATIONS, LOOP_RELAX_ITERATIONS, locked_axes,
+};
 pub use colliders::ROBOT_GROUP;
 pub use error::RapierError;
 pub use mass::{InertiaFloor, PRINCIPAL_MOMENT_FLOOR};

@@ -8,7 +8,7 @@ use rapier3d::pipeline::PhysicsWorld;
 use crate::error::RapierError;
 use crate::mass::{InertiaFloor, mass_properties};
 use crate::options::RapierOptions;
-use crate::{convert, free_root, joint};
+use crate::{closure, convert, free_root, joint};
 
 /// A [`Model`] built a second time from rapier3d multibody joints.
 ///
@@ -51,6 +51,10 @@ pub struct RapierRobot {
     dofs: Vec<usize>,
     /// Whether joint 0 is a free-flyer, the multibody's free root.
     free_root: bool,
+    /// Whether the model has loop closures or couplings (impulse joints, DoF couplings).
+    constrained: bool,
+    /// [rad/s or m/s] the velocities before the last step.
+    qd_before_step: DVector<f64>,
     /// [m] each moving body's centre of mass in its body frame.
     coms: Vec<Vector3<f64>>,
     floors: Vec<InertiaFloor>,
@@ -142,6 +146,17 @@ impl RapierRobot {
         for (k, dof) in dofs.iter().enumerate().skip(usize::from(free_root)) {
             mb.armature_mut()[*dof] = convert::to_real(model.joints()[k].actuator.armature());
         }
+        for c in model.couplings() {
+            mb.add_dof_coupling(closure::dof_coupling(model, c, &links));
+        }
+        for l in model.loops() {
+            let data = closure::loop_joint(l, &coms[l.body_a], &coms[l.body_b]);
+            world.insert_impulse_joint(handles[l.body_a], handles[l.body_b], data);
+        }
+        let constrained = model.has_constraints();
+        if constrained {
+            closure::configure_solver(&mut world.integration_parameters);
+        }
         let mut robot = Self {
             world,
             model: model.clone(),
@@ -151,6 +166,8 @@ impl RapierRobot {
             links,
             dofs,
             free_root,
+            constrained,
+            qd_before_step: DVector::zeros(nv),
             coms: coms[1..].to_vec(),
             floors,
             tau: DVector::zeros(nv),
@@ -265,6 +282,7 @@ impl RapierRobot {
         // A free root takes its pose from its rigid body.
         mb.forward_kinematics(&self.world.bodies, self.free_root);
         mb.update_rigid_bodies(&mut self.world.bodies, true);
+        self.qd_before_step = self.qd();
         self.time = 0.0;
         Ok(())
     }
@@ -281,6 +299,7 @@ impl RapierRobot {
     /// Advances one rapier step of `dt` (its substeps included).
     pub fn step(&mut self) -> Result<(), RapierError> {
         self.apply_torques();
+        self.qd_before_step = self.qd();
         self.world.step();
         self.time += self.options.dt;
         let (q, qd) = (self.q(), self.qd());
@@ -424,6 +443,20 @@ impl RapierRobot {
             qdd.fixed_rows_mut::<3>(3).copy_from(&w_dot);
         }
         qdd
+    }
+
+    /// [rad/s² or m/s²] (q̇ after the last [`Self::step`] − q̇ before it) / dt: the
+    /// acceleration rapier integrated over the step, its loop closures (impulse joints)
+    /// and couplings included, which [`Self::generalized_acceleration`] (the tree's,
+    /// computed before rapier's velocity solver) leaves out. Zero right after [`Self::set_state`].
+    pub fn velocity_change_rate(&self) -> DVector<f64> {
+        (self.qd() - &self.qd_before_step) / self.options.dt
+    }
+
+    /// Whether the model has loop closures or joint couplings, closed on rapier's side
+    /// by impulse joints and multibody DoF couplings (see the crate's docs).
+    pub fn has_constraints(&self) -> bool {
+        self.constrained
     }
 
     /// The scalar joints' entries of rapier's generalized vector `x` in the model's
