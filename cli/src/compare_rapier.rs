@@ -8,7 +8,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use lagrange_rapier::compare::{
     AT_REST_DT, CompareError, IN_MOTION_SPEED, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER,
-    QDD_AT_REST_TOLERANCE, QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation,
+    LoopReport, QDD_AT_REST_TOLERANCE, QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation,
     ValidationOptions, step_label, validate,
 };
 use nalgebra::DVector;
@@ -159,7 +159,11 @@ fn table(v: &Validation, options: &ValidationOptions, name: &str) -> String {
         "Robot `{name}` ({} joints) against rapier3d 0.36 multibody joints (f32), rigid bodies and rotor inertia",
         v.dof
     );
-    let _ = writeln!(out, "(friction, DC motors and joint stops left out on both sides)\n");
+    let _ = writeln!(out, "(friction, DC motors and joint stops left out on both sides)");
+    if let Some(l) = &v.loops {
+        loops_note(&mut out, l);
+    }
+    let _ = writeln!(out);
     let ok = |pass: bool| if pass { "ok" } else { "FAILS" };
     let _ = writeln!(
         out,
@@ -218,6 +222,32 @@ fn table(v: &Validation, options: &ValidationOptions, name: &str) -> String {
     }
     let _ = writeln!(out, "{}", if v.passed { "agreement within tolerance" } else { "NO agreement within tolerance" });
     out
+}
+
+/// How the loops are closed on each side, before the table.
+fn loops_note(out: &mut String, l: &LoopReport) {
+    let closures: Vec<String> = l.closures.iter().map(|(name, kind)| format!("`{name}` ({kind})")).collect();
+    if !closures.is_empty() {
+        let _ = writeln!(
+            out,
+            "Loop closures {}: ours by constrained_aba (the tree's q̈ corrected through the Delassus matrix); \
+             on rapier's side each is an impulse joint between the two links",
+            closures.join(", ")
+        );
+    }
+    if !l.couplings.is_empty() {
+        let _ = writeln!(
+            out,
+            "Couplings of {}: ours as constraint rows, rapier's as multibody DoF couplings",
+            l.couplings.iter().map(|f| format!("`{f}`")).collect::<Vec<_>>().join(", ")
+        );
+    }
+    let _ = writeln!(
+        out,
+        "rapier solves them after the tree's generalized_acceleration, so its q̈ is Δq̇/dt over one step: \
+         {} + {} PGS iterations per substep (biased, then unbiased), softness {:e} Hz with damping ratio {}",
+        l.pgs_iterations, l.relax_iterations, l.natural_frequency, l.damping_ratio
+    );
 }
 
 fn run_table(out: &mut String, run: &Run, options: &ValidationOptions) {

@@ -6,6 +6,17 @@
 //! terms vanish and it is D(q)⁻¹ (τ − φ(q)) up to `f32` round-off; in motion its mass
 //! matrix carries `dt` times the derivative of the gyroscopic and Coriolis forces, so
 //! the difference shrinks with the step.
+//!
+//! With loop closures or couplings our side is [`lagrange::constrained_aba`] and
+//! rapier's is Δq̇/dt over the step ([`rapier_acceleration`]): rapier closes the loops
+//! with impulse joints solved after the multibody's `generalized_acceleration`, by
+//! [`crate::LOOP_PGS_ITERATIONS`] + [`crate::LOOP_RELAX_ITERATIONS`] Gauss–Seidel
+//! iterations per substep. In motion, that Δq̇/dt is of rapier's *second* step from
+//! the state (compared with ours at the state rapier reached after its first): its
+//! velocity solve keeps J(q) q̇ = 0 with the Jacobian of the step's start, so a step
+//! from a state where J q̇ = 0 already holds leaves out the drift γ = J̇ q̇ (8 % of q̈ on
+//! the four-bar at |q̇| ≤ 1 rad/s, whatever the step), while each later step sees γ
+//! through the change of J since the last.
 
 use nalgebra::DVector;
 use serde::Serialize;
@@ -65,6 +76,14 @@ pub fn qdd_in_motion(
     dts.iter().map(|&dt| check(dynamics, states, &zero, dt, qdd_in_motion_tolerance(dt))).collect()
 }
 
+/// [rad/s² or m/s²] rapier's q̈ over its last step: its `generalized_acceleration`
+/// (the tree's, exact for the state the step began at with one substep) or, with loop
+/// closures or couplings, which rapier solves after it as impulse joints and DoF
+/// couplings, Δq̇/dt over the step ([`RapierRobot::velocity_change_rate`]).
+pub fn rapier_acceleration(robot: &RapierRobot) -> DVector<f64> {
+    if robot.has_constraints() { robot.velocity_change_rate() } else { robot.generalized_acceleration() }
+}
+
 fn check(
     dynamics: &mut dyn Dynamics,
     states: &[(DVector<f64>, DVector<f64>)],
@@ -92,11 +111,20 @@ fn check(
                     return Err(CompareError::Size { what, got: v.len(), expected: n });
                 }
             }
-            let ours = dynamics.acceleration(q, qd, tau);
             robot.set_state(q, qd)?;
             robot.set_torques(tau)?;
+            let ours = if robot.has_constraints() && qd.iter().any(|v| *v != 0.0) {
+                // Rapier's first step from a state with J q̇ = 0 keeps J(q) q̇ = 0 and so
+                // misses the drift γ = J̇ q̇; from its second step on the change of J
+                // between steps carries it. Compare that step, at rapier's state.
+                robot.step()?;
+                let (q1, qd1) = (robot.q(), robot.qd());
+                dynamics.acceleration(&q1, &qd1, tau)
+            } else {
+                dynamics.acceleration(q, qd, tau)
+            };
             robot.step()?;
-            let error = relative_error(&robot.generalized_acceleration(), &ours);
+            let error = relative_error(&rapier_acceleration(&robot), &ours);
             result.states += 1;
             // A NaN is the worst of all.
             if !result.max_rel_error.is_nan() && (error.is_nan() || error > result.max_rel_error) {

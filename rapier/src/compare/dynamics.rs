@@ -5,7 +5,7 @@
 //! [`super::validate`] uses.
 
 use lagrange::simulate::{Command, Integrator, SimState, Simulator};
-use lagrange::{Data, Model, aba};
+use lagrange::{Data, Model, constrained_aba};
 use nalgebra::DVector;
 
 use super::{CompareError, Scenario, comparison_model};
@@ -43,7 +43,8 @@ pub struct RunRequest<'a> {
 /// What receives each state [rad or m, rad/s or m/s] of a [`Dynamics::run`].
 pub type Sampler<'a> = &'a mut dyn FnMut(&DVector<f64>, &DVector<f64>);
 
-/// The real thing: ABA for q̈ and Lagrange's [`Simulator`] (source friction off) for the
+/// The real thing: ABA for q̈ ([`constrained_aba`]: ABA corrected through the
+/// Delassus matrix when the model has loop closures or couplings) and Lagrange's [`Simulator`] (source friction off) for the
 /// runs, on [`comparison_model`] of the model given.
 pub struct LagrangeDynamics {
     model: Model,
@@ -65,7 +66,7 @@ impl Dynamics for LagrangeDynamics {
     }
 
     fn acceleration(&mut self, q: &DVector<f64>, qd: &DVector<f64>, tau: &DVector<f64>) -> DVector<f64> {
-        aba(&self.model, &mut self.data, q, qd, tau).clone()
+        constrained_aba(&self.model, &mut self.data, q, qd, tau).clone()
     }
 
     fn run(&mut self, run: &RunRequest, sample: Sampler) -> Result<(), CompareError> {

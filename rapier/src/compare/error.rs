@@ -13,6 +13,10 @@ pub enum CompareError {
     /// Lagrange's simulator refused a setting or its state became NaN.
     #[error(transparent)]
     Simulator(#[from] lagrange::simulate::SimError),
+    /// The initial state of the trajectories cannot be brought onto the model's loop
+    /// closures and couplings.
+    #[error("the initial state: {0}")]
+    CannotClose(#[from] lagrange::constraint::ProjectionError),
     /// A vector of the wrong size.
     #[error("{what} has {got} entries, expected {expected} (one per joint)")]
     Size {

@@ -18,6 +18,7 @@ mod acceleration;
 mod convergence;
 mod dynamics;
 mod error;
+mod loops;
 mod poses;
 mod scenario;
 mod step_label;
@@ -28,11 +29,12 @@ mod validation;
 
 use lagrange::{Actuator, Model};
 
-pub use acceleration::{AccelerationCheck, qdd_at_rest, qdd_in_motion, relative_error};
+pub use acceleration::{AccelerationCheck, qdd_at_rest, qdd_in_motion, rapier_acceleration, relative_error};
 pub use convergence::{Convergence, ConvergenceRow, REFERENCE, fit_order, study};
 pub use dynamics::{Dynamics, LagrangeDynamics, RunRequest, Sampler};
 pub use error::CompareError;
-pub use poses::{random_poses, random_states};
+pub use loops::LoopReport;
+pub use poses::{closed_poses, closed_states, random_poses, random_states};
 pub use scenario::Scenario;
 pub use step_label::step_label;
 pub use tolerances::{
@@ -42,7 +44,7 @@ pub use tolerances::{
 pub use torques::{saturated, unit_acceleration_torques};
 pub use trajectory::{Engine, Trajectory, simulate};
 pub use validation::{
-    AT_REST_DT, FloorReport, IN_MOTION_DTS, IN_MOTION_SPEED, Run, TrajectoryCheck, Validation, ValidationOptions,
+    AT_REST_DT, FloorReport, IN_MOTION_DTS, IN_MOTION_SPEED, LOOP_IN_MOTION_DTS, Run, TrajectoryCheck, Validation, ValidationOptions,
     validate, validate_with,
 };
 

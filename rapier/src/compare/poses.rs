@@ -1,8 +1,9 @@
 //! Seeded random poses and states: within the joint limits where the model declares
 //! them (a finite, non-empty range), otherwise ±π rad for rotation and ±0.5 m for
-//! translation.
+//! translation. A model with loop closures or couplings has them brought onto its
+//! constraint manifold ([`closed_states`]).
 
-use lagrange::Model;
+use lagrange::{Data, Model, project_configuration, project_velocity};
 use nalgebra::DVector;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -44,4 +45,31 @@ fn pose(model: &Model, rng: &mut ChaCha8Rng) -> DVector<f64> {
         };
     }
     q
+}
+
+/// `states` brought onto `model`'s constraint manifold: each pose by
+/// [`project_configuration`] (the nearest closed pose in the kinetic-energy metric),
+/// each velocity by [`project_velocity`] (J q̇ = 0); states whose pose cannot close
+/// (the bars cannot reach from there) are dropped. Without loop closures or couplings
+/// the states are returned as they are.
+pub fn closed_states(model: &Model, states: Vec<(DVector<f64>, DVector<f64>)>) -> Vec<(DVector<f64>, DVector<f64>)> {
+    if !model.has_constraints() {
+        return states;
+    }
+    let mut data = Data::new(model);
+    states
+        .into_iter()
+        .filter_map(|(mut q, mut qd)| {
+            project_configuration(model, &mut data, &mut q).ok()?;
+            project_velocity(model, &mut data, &q, &mut qd);
+            Some((q, qd))
+        })
+        .collect()
+}
+
+/// `poses` brought onto `model`'s constraint manifold as [`closed_states`] does (those
+/// that cannot close dropped).
+pub fn closed_poses(model: &Model, poses: Vec<DVector<f64>>) -> Vec<DVector<f64>> {
+    let zero = DVector::zeros(model.nv());
+    closed_states(model, poses.into_iter().map(|q| (q, zero.clone())).collect()).into_iter().map(|(q, _)| q).collect()
 }

@@ -8,10 +8,10 @@ use serde::Serialize;
 
 use super::acceleration::{AccelerationCheck, qdd_at_rest, qdd_in_motion};
 use super::convergence::{Convergence, study};
-use super::poses::{random_poses, random_states};
+use super::poses::{closed_poses, closed_states, random_poses, random_states};
 use super::torques::saturated;
 use super::{
-    CompareError, Dynamics, LagrangeDynamics, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Scenario, Tolerances,
+    CompareError, Dynamics, LagrangeDynamics, LoopReport, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Scenario, Tolerances,
 };
 use crate::{InertiaFloor, RapierOptions, RapierRobot};
 
@@ -20,6 +20,13 @@ pub const AT_REST_DT: f64 = 1e-4;
 
 /// \[s\] the steps of the accelerations in motion.
 pub const IN_MOTION_DTS: [f64; 4] = [1e-2, 1e-3, 1e-4, 1e-5];
+
+/// \[s\] the steps of the accelerations in motion for a model with loop closures or
+/// couplings: [`IN_MOTION_DTS`] without 1e-5 s. Rapier's q̈ is then Δq̇/dt of `f32`
+/// velocities of up to [`IN_MOTION_SPEED`], whose round-off grows as 1/dt: on the
+/// four-bar the difference is 5.7e-3, 9.0e-4 and 5.7e-4 at 1e-2, 1e-3 and 1e-4 s, and
+/// 1.2e-2 at 1e-5 s.
+pub const LOOP_IN_MOTION_DTS: [f64; 3] = [1e-2, 1e-3, 1e-4];
 
 /// [rad/s or m/s] the largest joint speed of the random states in motion.
 pub const IN_MOTION_SPEED: f64 = 1.0;
@@ -72,9 +79,11 @@ impl ValidationOptions {
     }
 
     /// The random states [`validate`] compares q̈ in motion at: `random_states` of them,
-    /// |q̇| ≤ [`IN_MOTION_SPEED`], seeded by `seed + 1` (the poses at rest use `seed`).
+    /// |q̇| ≤ [`IN_MOTION_SPEED`], seeded by `seed + 1` (the poses at rest use `seed`);
+    /// with loop closures or couplings brought onto the constraint manifold
+    /// ([`closed_states`]: those that cannot close are dropped).
     pub fn in_motion_states(&self, model: &Model) -> Vec<(DVector<f64>, DVector<f64>)> {
-        random_states(model, self.random_states, IN_MOTION_SPEED, self.seed + 1)
+        closed_states(model, random_states(model, self.random_states, IN_MOTION_SPEED, self.seed + 1))
     }
 
     /// How many simulation steps [`validate`] takes in all (for a progress bar).
@@ -173,12 +182,16 @@ pub struct Validation {
     pub tolerances: Tolerances,
     /// The accelerations at rest.
     pub at_rest: AccelerationCheck,
-    /// The accelerations in motion, one check per step of [`IN_MOTION_DTS`].
+    /// The accelerations in motion, one check per step of [`IN_MOTION_DTS`]
+    /// ([`LOOP_IN_MOTION_DTS`] with loop closures or couplings).
     pub in_motion: Vec<AccelerationCheck>,
     /// The trajectory runs.
     pub runs: Vec<Run>,
     /// Principal moments raised for rapier (see [`crate::PRINCIPAL_MOMENT_FLOOR`]).
     pub inertia_floors: Vec<FloorReport>,
+    /// The loop closures and couplings and how rapier closed them; `None` (`null`)
+    /// for a tree.
+    pub loops: Option<LoopReport>,
 }
 
 /// Validates `model` (made friction-free and without enforced limits by
@@ -223,11 +236,13 @@ pub fn validate_with(
     let mut poses = options.poses.clone();
     poses.push(options.initial_q.clone());
     poses.extend(random_poses(&model, options.random_states, options.seed));
+    let poses = closed_poses(&model, poses);
     let mut torque_sets = vec![zero.clone()];
     torque_sets.extend(torques.clone());
     let at_rest = qdd_at_rest(dynamics, &poses, &torque_sets, AT_REST_DT)?;
     let states = options.in_motion_states(&model);
-    let in_motion = qdd_in_motion(dynamics, &states, &IN_MOTION_DTS)?;
+    let in_motion_dts: &[f64] = if model.has_constraints() { &LOOP_IN_MOTION_DTS } else { &IN_MOTION_DTS };
+    let in_motion = qdd_in_motion(dynamics, &states, in_motion_dts)?;
 
     let total = options.total_steps();
     let mut done = 0;
@@ -237,11 +252,18 @@ pub fn validate_with(
             progress(done, total);
         }
     };
+    // Both sides start from the same closed state.
+    let (mut q0, mut qd0) = (options.initial_q.clone(), options.initial_qd.clone());
+    if model.has_constraints() {
+        let mut data = lagrange::Data::new(&model);
+        lagrange::project_configuration(&model, &mut data, &mut q0)?;
+        lagrange::project_velocity(&model, &mut data, &q0, &mut qd0);
+    }
     let mut runs = Vec::new();
     for (name, tau) in std::iter::once(("gravity", zero)).chain(torques.map(|t| ("torques", t))) {
         let scenario = Scenario {
-            q0: options.initial_q.clone(),
-            qd0: options.initial_qd.clone(),
+            q0: q0.clone(),
+            qd0: qd0.clone(),
             tau: tau.clone(),
             duration: options.duration,
         };
@@ -282,6 +304,7 @@ pub fn validate_with(
         in_motion,
         runs,
         inertia_floors: floors,
+        loops: LoopReport::of(&model),
     })
 }
 
