@@ -7,8 +7,8 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use lagrange_rapier::compare::{
-    AT_REST_DT, CompareError, IN_MOTION_SPEED, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER,
-    LoopReport, QDD_AT_REST_TOLERANCE, QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation,
+    AT_REST_DT, CompareError, IN_MOTION_SPEED, LoopReport, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER,
+    QDD_AT_REST_TOLERANCE, QDD_IN_MOTION_FLOOR, QDD_IN_MOTION_PER_SECOND, REFERENCE, Run, Validation,
     ValidationOptions, step_label, validate,
 };
 use nalgebra::DVector;
@@ -247,6 +247,12 @@ fn loops_note(out: &mut String, l: &LoopReport) {
         "rapier solves them after the tree's generalized_acceleration, so its q̈ is Δq̇/dt over one step: \
          {} + {} PGS iterations per substep (biased, then unbiased), softness {:e} Hz with damping ratio {}",
         l.pgs_iterations, l.relax_iterations, l.natural_frequency, l.damping_ratio
+    );
+    let _ = writeln!(
+        out,
+        "in motion, Δq̇/dt of rapier's second step (its first, from J q̇ = 0, misses the drift J̇ q̇), steps down to 1e-4 s \
+         (f32 velocities); its trajectories keep q̇ tangent to the loop at each step's start, a one-step lag that raises \
+         its error with one substep above the trees' ratio"
     );
 }
 

@@ -48,7 +48,9 @@ pub fn locked_axes(kind: LoopKind) -> JointAxesMask {
         LoopKind::Spherical => JointAxesMask::LOCKED_SPHERICAL_AXES,
         LoopKind::Weld => JointAxesMask::LOCKED_FIXED_AXES,
         // Translation along and rotation about the axis free.
-        LoopKind::Cylindrical => JointAxesMask::LIN_Y | JointAxesMask::LIN_Z | JointAxesMask::ANG_Y | JointAxesMask::ANG_Z,
+        LoopKind::Cylindrical => {
+            JointAxesMask::LIN_Y | JointAxesMask::LIN_Z | JointAxesMask::ANG_Y | JointAxesMask::ANG_Z
+        }
         // Along the normal locked, and the tilts of the normal.
         LoopKind::Planar => JointAxesMask::LIN_X | JointAxesMask::ANG_Y | JointAxesMask::ANG_Z,
     }

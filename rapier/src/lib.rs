@@ -47,6 +47,8 @@
 //! | armature r² I_m | `Multibody::armature_mut()` per DoF |
 //! | joint torque τ_k | equal and opposite body forces: ±τ axis as torques (revolute) or as forces through the child's centre of mass (prismatic), so that τ_k is the only generalized force they make |
 //! | gravity | the world's gravity |
+//! | loop closure (`Model::loops`) | an impulse joint between the rigid bodies of body A and body B (the world's fixed body for body 0): `local_frame1` = frame A seen from A's centre of mass, `local_frame2` = frame B seen from B's, both turned so that x is the closure's axis; locked axes per kind ([`locked_axes`]: revolute, prismatic, spherical and weld as rapier's joints of those names, cylindrical `LIN_Y LIN_Z ANG_Y ANG_Z`, planar `LIN_X ANG_Y ANG_Z`); softness [`LOOP_NATURAL_FREQUENCY`] with [`LOOP_DAMPING_RATIO`] (rapier's joint default) |
+//! | coupling `q_f = m q_l + o` (`Model::couplings`) | a multibody DoF coupling (`Multibody::add_dof_coupling`), leader as DoF 1, `coeff = m`, `offset = o` |
 //!
 //! All `f64` ↔ `f32` conversions live in one private module; going to rapier rounds to
 //! `f32`, coming back widens exactly.
@@ -95,6 +97,25 @@
 //! - **Massless bodies** need nothing special: rapier treats a zero mass and an
 //!   all-zero tensor as contributing nothing, as the recursive algorithms do. A moving
 //!   massless leaf without armature leaves D(q) singular for both.
+//! - **Closed loops.** Rapier's multibody is the tree; it computes the tree's
+//!   `generalized_acceleration` and then its velocity solver applies the impulse joints
+//!   and DoF couplings, so its constrained q̈ is Δq̇/dt over a step
+//!   ([`RapierRobot::velocity_change_rate`]). With loops the twin runs
+//!   [`LOOP_PGS_ITERATIONS`] (50) biased and [`LOOP_RELAX_ITERATIONS`] (50) unbiased
+//!   Gauss–Seidel iterations per substep (rapier's default 1 + 1 leaves the four-bar's
+//!   q̈ 97 % off at dt = 1e-4 s, 10 + 10 still 8e-4; the softness hardly matters once
+//!   converged). The four-bar's q̈ at rest then agrees with `constrained_aba` to 2.7e-6
+//!   (crank 30°) and 3.6e-6 (crank 90°), at most 5.5e-6 over 19 closed poses, at
+//!   dt = 1e-4 s with one substep: the `f32` floor, as for trees. In motion, the solve
+//!   keeps J(q) q̇ = 0 with the Jacobian of the step's start, so the first step from a
+//!   state with J q̇ = 0 misses the drift J̇ q̇ (8 % of q̈ on the four-bar at
+//!   |q̇| ≤ 1 rad/s, at every step); later steps carry it through the change of J, and
+//!   the comparison reads rapier's second step ([`compare::qdd_in_motion`]). Δq̇/dt of
+//!   `f32` velocities loses digits as 1/dt, so loops are compared in motion down to
+//!   1e-4 s ([`compare::LOOP_IN_MOTION_DTS`]). Over a trajectory that one-step lag of
+//!   the tangent makes rapier's first-order error 3.6 times our semi-implicit Euler's
+//!   with one substep (above [`compare::MAX_TRAJECTORY_ERROR_RATIO`]: the four-bar's
+//!   comparison fails on that alone) and 0.95 times with its default 4 substeps.
 //! - **Not compared**: friction, DC motors and joint stops (rapier's joint friction,
 //!   motors and limits are constraints of its velocity solver, not the same models), and
 //!   a URDF's `<dynamics>`; see [`compare::comparison_model`].

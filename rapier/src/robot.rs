@@ -37,6 +37,13 @@ use crate::{closure, convert, free_root, joint};
 ///   the base frame's origin, base axes) act on the base. Rapier keeps body forces in world axes for a whole step
 ///   (all its substeps); they are recomputed from the pose at each step's start.
 /// - **Gravity** is the model's.
+/// - **Loop closures and couplings**: each closure an impulse joint between its two
+///   bodies' rigid bodies with anchor frames at frames A and B, each coupling a
+///   multibody DoF coupling; rapier solves them after the tree's
+///   `generalized_acceleration`, so read the constrained q̈ as
+///   [`Self::velocity_change_rate`]. The solver then runs
+///   [`crate::LOOP_PGS_ITERATIONS`] + [`crate::LOOP_RELAX_ITERATIONS`] iterations per
+///   substep.
 pub struct RapierRobot {
     world: PhysicsWorld,
     model: Model,

@@ -92,7 +92,12 @@ fn coupled_arm() -> Model {
         .add_link("lower", bar(0.25))
         .add_joint(revolute("shoulder", "base", "upper", 0.0))
         .add_joint(revolute("elbow", "upper", "lower", 0.3))
-        .add_coupling(CouplingSpec { follower: "elbow".into(), leader: "shoulder".into(), multiplier: 0.5, offset: 0.1 });
+        .add_coupling(CouplingSpec {
+            follower: "elbow".into(),
+            leader: "shoulder".into(),
+            multiplier: 0.5,
+            offset: 0.1,
+        });
     comparison_model(&builder.build().expect("valid"))
 }
 

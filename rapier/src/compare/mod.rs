@@ -44,8 +44,8 @@ pub use tolerances::{
 pub use torques::{saturated, unit_acceleration_torques};
 pub use trajectory::{Engine, Trajectory, simulate};
 pub use validation::{
-    AT_REST_DT, FloorReport, IN_MOTION_DTS, IN_MOTION_SPEED, LOOP_IN_MOTION_DTS, Run, TrajectoryCheck, Validation, ValidationOptions,
-    validate, validate_with,
+    AT_REST_DT, FloorReport, IN_MOTION_DTS, IN_MOTION_SPEED, LOOP_IN_MOTION_DTS, Run, TrajectoryCheck, Validation,
+    ValidationOptions, validate, validate_with,
 };
 
 /// `model` as both simulators compare it: the actuators' friction and DC motors

@@ -11,7 +11,8 @@ use super::convergence::{Convergence, study};
 use super::poses::{closed_poses, closed_states, random_poses, random_states};
 use super::torques::saturated;
 use super::{
-    CompareError, Dynamics, LagrangeDynamics, LoopReport, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Scenario, Tolerances,
+    CompareError, Dynamics, LagrangeDynamics, LoopReport, MAX_TRAJECTORY_ERROR_RATIO, MIN_CONVERGENCE_ORDER, Scenario,
+    Tolerances,
 };
 use crate::{InertiaFloor, RapierOptions, RapierRobot};
 
@@ -261,12 +262,7 @@ pub fn validate_with(
     }
     let mut runs = Vec::new();
     for (name, tau) in std::iter::once(("gravity", zero)).chain(torques.map(|t| ("torques", t))) {
-        let scenario = Scenario {
-            q0: q0.clone(),
-            qd0: qd0.clone(),
-            tau: tau.clone(),
-            duration: options.duration,
-        };
+        let scenario = Scenario { q0: q0.clone(), qd0: qd0.clone(), tau: tau.clone(), duration: options.duration };
         let convergence = study(dynamics, &scenario, &dts, &mut tick)?;
         let trajectory = TrajectoryCheck::of(&convergence);
         runs.push(Run { name, torques: tau.iter().copied().collect(), trajectory, convergence });
