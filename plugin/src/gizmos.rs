@@ -29,6 +29,10 @@ pub struct LagrangeGizmos {
     /// Each contact of the last step ([`RobotContacts`]): a 1 cm cyan ball at its point
     /// and an arrow of its force on the robot, 1 cm per N.
     pub contacts: bool,
+    /// Each loop closure: a 1.5 cm magenta ball where the cut joint closes the loop
+    /// (frame B's origin), its axis as a magenta line 0.3 m long through frame A, and a
+    /// red line from A to B when they are apart.
+    pub loops: bool,
 }
 
 /// \[m\] length of a frame's axes.
@@ -39,6 +43,9 @@ const COM: f32 = 0.02;
 const AXIS: f32 = 0.15;
 /// \[m\] length of a torque arrow at the reference torque.
 const TORQUE: f32 = 0.25;
+
+/// \[m\] radius of a loop closure's ball.
+const CLOSURE: f32 = 0.015;
 
 /// \[m\] radius of a contact ball.
 const CONTACT: f32 = 0.01;
@@ -64,6 +71,35 @@ pub(crate) fn draw_contacts(
             let tip = global.transform_point(vec3(&contact.point) + CONTACT_FORCE * vec3(&contact.force));
             gizmos.sphere(Isometry3d::from_translation(point), CONTACT, color);
             gizmos.arrow(point, tip, color);
+        }
+    }
+}
+
+/// Draws each robot's loop closures, in the model's frame shown by its root, when
+/// [`LagrangeGizmos::loops`] is on.
+pub(crate) fn draw_loops(
+    settings: Res<LagrangeGizmos>,
+    mut gizmos: Gizmos,
+    roots: Query<(&RobotRoot, &GlobalTransform)>,
+    robots: Query<&RobotSimulation>,
+) {
+    if !settings.loops {
+        return;
+    }
+    let color = Color::srgb(0.95, 0.2, 0.85);
+    for (root, global) in &roots {
+        let Ok(sim) = robots.get(root.robot) else { continue };
+        for (l, (a, b)) in sim.model().loops().iter().zip(sim.loop_frames()) {
+            let (p_a, p_b) = (global.transform_point(vec3(&a.translation)), global.transform_point(vec3(&b.translation)));
+            gizmos.sphere(Isometry3d::from_translation(p_b), CLOSURE, color);
+            if !matches!(l.kind(), lagrange::LoopKind::Spherical | lagrange::LoopKind::Weld) {
+                let axis = vec3(&(a.rotation * l.axis.into_inner()));
+                let through = |s: f32| global.transform_point(vec3(&a.translation) + s * axis);
+                gizmos.line(through(-AXIS), through(AXIS), color);
+            }
+            if p_a.distance(p_b) > 1e-4 {
+                gizmos.line(p_a, p_b, Color::srgb(1.0, 0.1, 0.1));
+            }
         }
     }
 }

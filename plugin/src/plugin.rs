@@ -137,7 +137,7 @@ impl Plugin for LagrangePlugin {
 
             app.init_resource::<crate::visuals::VisualCache>().init_resource::<crate::LagrangeGizmos>().add_systems(
                 PostUpdate,
-                (crate::gizmos::draw_gizmos, crate::gizmos::draw_contacts)
+                (crate::gizmos::draw_gizmos, crate::gizmos::draw_contacts, crate::gizmos::draw_loops)
                     .after(TransformSystems::Propagate)
                     .run_if(resource_exists::<GizmoConfigStore>),
             );

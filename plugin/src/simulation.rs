@@ -59,11 +59,14 @@ impl RobotSimulation {
         model: Model,
         integrator: Integrator,
         dt: f64,
-        state: SimState,
+        mut state: SimState,
         detector: Option<RobotDetector>,
     ) -> Result<Self, SimError> {
         let data = Data::new(&model);
-        let simulator = Simulator::new(model, integrator, dt)?;
+        let mut simulator = Simulator::new(model, integrator, dt)?;
+        // A state off the loop closures or couplings is brought onto them (an error
+        // names a closure that cannot close).
+        simulator.project_state(&mut state)?;
         let mut sim = Self {
             asset,
             simulator,
@@ -125,6 +128,12 @@ impl RobotSimulation {
     /// last body.
     pub fn body_pose(&self, body: usize) -> Option<&Transform> {
         self.data.x_world_body.get(body)
+    }
+
+    /// Each loop closure's frames A and B in the model's world frame (they coincide
+    /// when the loop is closed), at the last step's configuration.
+    pub fn loop_frames(&self) -> impl Iterator<Item = (Transform, Transform)> + '_ {
+        self.simulator.model().loops().iter().map(|l| lagrange::constraint::loop_frames(&self.data, l))
     }
 
     /// Chooses the controller that tracks position and velocity commands, and its

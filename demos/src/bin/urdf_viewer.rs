@@ -56,8 +56,21 @@ struct Cli {
     /// simulated as they are.
     #[arg(long, value_name = "NAME", value_parser = RepairKind::from_arg)]
     repair: Vec<Vec<RepairKind>>,
+    /// How URDF `<mimic>` joints move: `coupled` (each follows its leader, the
+    /// default) or `independent` (as free joints, Pinocchio's reading).
+    #[arg(long, value_enum, default_value_t = Mimic::Coupled)]
+    mimic: Mimic,
     #[command(flatten)]
     harness: HarnessArgs,
+}
+
+/// `--mimic`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum Mimic {
+    /// Followers move with their leaders.
+    Coupled,
+    /// Followers move on their own.
+    Independent,
 }
 
 /// The robot as loaded and the same without gravity.
@@ -108,6 +121,9 @@ fn main() -> AppExit {
             }
         }
     }
+    if cli.mimic == Mimic::Independent {
+        asset.description.robot.model = asset.model().without_couplings();
+    }
     let had_visuals = !asset.description.robot.visuals.is_empty();
     let shown = fallback_geometry(&mut asset);
     let geometry = match shown {
@@ -138,12 +154,27 @@ fn main() -> AppExit {
     let (focus, radius) = framing(&asset);
     let focus = focus + Vec3::Y * lift;
     let setup = DemoSetup {
-        title: format!("{} ({}): {} joints", asset.name(), cli.path.display(), asset.model().nv()),
+        title: format!(
+            "{} ({}): {} joints{}",
+            asset.name(),
+            cli.path.display(),
+            asset.model().nv(),
+            match asset.model().loops().len() {
+                0 => String::new(),
+                1 => ", 1 loop closed".to_string(),
+                n => format!(", {n} loops closed"),
+            }
+        ),
         camera: OrbitCamera::new(focus, radius, 0.6, 0.3),
         ground_size: (radius * 1.5).clamp(4.0, 30.0).ceil(),
     };
     let mut app = demo_app(&setup, &cli.harness);
     app.add_plugins((LagrangePlugin::new(), AutopilotPlugin));
+    // A mechanism with closed loops shows where they close.
+    let has_loops = !asset.model().loops().is_empty();
+    if let Some(mut gizmos) = app.world_mut().get_resource_mut::<LagrangeGizmos>() {
+        gizmos.loops |= has_loops;
+    }
     let gravity = asset.model().gravity();
     let mut weightless = asset.clone();
     weightless.description.robot.model = asset.model().with_gravity(Vector3::zeros());
@@ -312,6 +343,7 @@ fn keys(
     gizmos.centers_of_mass ^= keys.just_pressed(KeyCode::KeyC);
     gizmos.joint_axes ^= keys.just_pressed(KeyCode::KeyA);
     gizmos.torques ^= keys.just_pressed(KeyCode::KeyT);
+    gizmos.loops ^= keys.just_pressed(KeyCode::KeyL);
     for (mut robot, mut transform, joints, mut command, mut drivable) in &mut robots {
         if keys.just_pressed(KeyCode::KeyM) {
             switches.free = !switches.free;
@@ -354,17 +386,18 @@ fn notes(switches: Res<Switches>, gizmos: Res<LagrangeGizmos>, geometry: Res<Geo
     panel.notes = vec![
         format!("showing its {}", geometry.0),
         format!(
-            "gravity {}   joints {}   frames {}  centres of mass {}  axes {}  torques {}",
+            "gravity {}   joints {}   frames {}  centres of mass {}  axes {}  torques {}  loops {}",
             on(switches.gravity),
             if switches.free { "free (zero torque)" } else { "held (computed torque)" },
             on(gizmos.frames),
             on(gizmos.centers_of_mass),
             on(gizmos.joint_axes),
             on(gizmos.torques),
+            on(gizmos.loops),
         ),
     ];
     panel.keys = vec![
         DRIVE_KEYS.to_owned(),
-        "G: gravity on/off   M: joints free/held   F C A T: frames, centres of mass, axes, torques".to_owned(),
+        "G: gravity on/off   M: joints free/held   F C A T L: frames, centres of mass, axes, torques, loop closures".to_owned(),
     ];
 }
