@@ -25,7 +25,7 @@ pub(crate) fn parse_str(text: &str, path: &Path, options: &UrdfOptions) -> Resul
     let format = format::detect(path, text).ok_or_else(|| unsupported(not_recognised(text)))?;
     let robot = match format {
         Format::Urdf | Format::Xacro => urdf::parse_str(text, path, options)?,
-        Format::Simscape => simscape::parse_str(text, path, &SimscapeOptions { gravity: options.gravity })?,
+        Format::Simscape => simscape::parse_str(text, path, &SimscapeOptions::default())?,
         Format::RobotToml | Format::Builtin(_) => {
             return Err(unsupported(format!("{}, where an XML description was expected", format.name())));
         }

@@ -24,8 +24,11 @@ pub enum WarningKind {
     MissingLimits,
     /// A continuous joint gives `lower`/`upper`; they are ignored.
     IgnoredLimits,
-    /// A `<mimic>` joint is imported as an independent joint.
+    /// A `<mimic>` joint is coupled to its leader ([`lagrange::CouplingSpec`]; a note).
     Mimic,
+    /// A `<mimic>` that cannot be coupled (its follower or leader is not a moving
+    /// joint with one degree of freedom): imported as an independent joint.
+    MimicIgnored,
     /// A mesh file was not found, or its URI could not be resolved.
     MissingMesh,
     /// A `package://` name was not found; the mesh was found by trying the path
@@ -52,8 +55,9 @@ pub enum WarningKind {
     UnknownAttribute,
     /// An element given twice where only one is read.
     RepeatedElement,
-    /// Joints close a kinematic loop: a spanning tree is kept and this joint is cut
-    /// (its loop-closure constraint is not modelled).
+    /// Joints close a kinematic loop: a spanning tree is kept and this joint is cut,
+    /// then closed by a loop-closure constraint ([`lagrange::LoopSpec`]) where its
+    /// primitives allow one (the message says which, or why not).
     ClosedLoop,
     /// A unit was missing and assumed, or values were converted in a way worth
     /// knowing (model units used where data units are missing).
@@ -95,7 +99,9 @@ impl WarningKind {
     /// otherwise (an import warning is never an [`Severity::Error`]).
     pub fn severity(self) -> Severity {
         match self {
-            WarningKind::AxisNormalised | WarningKind::EmptyElement | WarningKind::SrdfRead => Severity::Note,
+            WarningKind::AxisNormalised | WarningKind::EmptyElement | WarningKind::SrdfRead | WarningKind::Mimic => {
+                Severity::Note
+            }
             _ => Severity::Warning,
         }
     }

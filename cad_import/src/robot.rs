@@ -1,6 +1,6 @@
 //! What an import produces: the model and everything around it.
 
-use crate::{ImportReport, LinkGeometry, Material, Transmission};
+use crate::{GravitySource, ImportReport, LinkGeometry, Material, Transmission};
 
 /// An imported robot: the dynamics model plus what the dynamics do not use.
 #[derive(Clone, Debug)]
@@ -19,11 +19,13 @@ pub struct Robot {
     pub transmissions: Vec<Transmission>,
     /// Everything suspicious the import noticed.
     pub report: ImportReport,
+    /// Where the model's gravity ([`lagrange::Model::gravity`]) came from.
+    pub gravity_source: GravitySource,
 }
 
 impl Robot {
     /// `model` without geometry, materials, transmissions or warnings (a robot built in
-    /// code).
+    /// code; its gravity [`GravitySource::Builtin`]).
     pub fn bare(model: lagrange::Model) -> Self {
         Self {
             model,
@@ -32,6 +34,7 @@ impl Robot {
             materials: Vec::new(),
             transmissions: Vec::new(),
             report: ImportReport::default(),
+            gravity_source: GravitySource::Builtin,
         }
     }
 

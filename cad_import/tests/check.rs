@@ -200,6 +200,7 @@ fn an_asymmetric_tensor_is_a_warning() {
         materials: vec![],
         transmissions: vec![],
         report: ImportReport::default(),
+        gravity_source: lagrange_cad::GravitySource::Builtin,
     };
     let f = only(&run(&robot), FindingKind::AsymmetricInertia);
     assert!(f.message.contains("1.000e-2 kg m²") && f.location.is_none(), "{f}");

@@ -59,12 +59,15 @@ fn assert_same_model(a: &Model, b: &Model) {
     }
 }
 
-/// Writes `robot` next to `original` (so relative mesh paths stay valid) and reads it back.
+/// Writes `robot` next to `original` (so relative mesh paths stay valid) and reads it
+/// back, with the original's gravity (URDF cannot state it: a Simscape export's is its
+/// tool's default, not URDF's).
 fn round_trip(robot: &Robot, original: &Path) -> Robot {
     let dir = original.parent().expect("a file in a folder");
     let text = to_urdf(robot, &UrdfWriteOptions { output_dir: Some(dir.to_path_buf()) });
     let written = dir.join("lagrange_roundtrip.urdf");
-    parse_str(&text, &written, &UrdfOptions::default()).unwrap_or_else(|e| panic!("{e}\n{text}"))
+    let options = UrdfOptions { gravity: robot.model.gravity(), ..UrdfOptions::default() };
+    parse_str(&text, &written, &options).unwrap_or_else(|e| panic!("{e}\n{text}"))
 }
 
 fn check(path: &Path) {

@@ -241,7 +241,10 @@ fn icub_tree_and_loops() {
     // The weights are welded in triangles: cutting one weld changes nothing.
     let messages: Vec<&str> = robot.report.of_kind(WarningKind::ClosedLoop).map(|w| w.message.as_str()).collect();
     assert!(messages[..3].iter().all(|m| m.contains("every joint of the loop is a weld")));
-    assert!(messages[3].contains("not modelled"));
+    assert!(messages[3].contains("closed by a revolute loop-closure constraint"), "{}", messages[3]);
+    // The weld triangles are rigid: no closure for them; the leg's loop has one.
+    let names: Vec<&str> = robot.model.loops().iter().map(|l| l.name()).collect();
+    assert_eq!(names, ["SIM_SEA_L_THIGH--SIM_SEA_L_SHANK"]);
     // The three RootParts (top level and one per leg subsystem) are told apart.
     for name in ["RootPart", "SIM_SEA_R_LEG/RootPart", "SIM_SEA_L_LEG/RootPart"] {
         assert!(robot.model.frame_id(name).is_some(), "{name}");

@@ -100,8 +100,10 @@ fn a_triangle_loop_is_cut_at_the_joint_found_last() {
     assert_eq!(cut.len(), 1, "{:?}", robot.report.warnings);
     assert_eq!(cut[0].element, "<SimpleJoint name=\"B--C\">");
     assert!(cut[0].message.contains("B → A → C → B"), "{}", cut[0].message);
-    assert!(cut[0].message.contains("not modelled"));
+    assert!(cut[0].message.contains("closed by a revolute loop-closure constraint (5 rows)"), "{}", cut[0].message);
     assert_eq!(joint_names(&robot), ["G--A", "A--B", "C--A"]);
+    let closure = &robot.model.loops()[0].spec;
+    assert_eq!((closure.name.as_str(), closure.link_a.as_str(), closure.link_b.as_str()), ("B--C", "B", "C"));
     assert_eq!(robot.report.warnings.len(), 1);
 }
 
@@ -196,7 +198,8 @@ fn a_loop_of_welds_is_cut_harmlessly() {
     let joints =
         [J("G", "A", "revolute", Z), J("A", "B", "revolute", Z), J("B", "C", "weld", Z), J("C", "A", "weld", Z)];
     let robot = self::robot(&bodies, &joints);
-    assert!(robot.report.of_kind(WarningKind::ClosedLoop).all(|w| w.message.contains("not modelled")));
+    assert!(robot.report.of_kind(WarningKind::ClosedLoop).all(|w| w.message.contains("closed by a weld loop-closure")));
+    assert_eq!(robot.model.loops().len(), 1);
 }
 
 #[test]
@@ -205,6 +208,8 @@ fn a_joint_from_a_body_to_itself_is_a_loop() {
     let robot = robot(&bodies, &[J("G", "A", "revolute", Z), J("A", "A", "revolute", Z)]);
     assert_eq!(robot.model.nv(), 1);
     assert_eq!(robot.report.of_kind(WarningKind::ClosedLoop).count(), 1);
+    // On one body it closes nothing: no closure.
+    assert!(robot.model.loops().is_empty());
 }
 
 #[test]

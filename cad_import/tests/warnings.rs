@@ -116,7 +116,7 @@ fn missing_and_ignored_limits_are_reported() {
 }
 
 #[test]
-fn mimic_joints_are_independent_with_a_warning() {
+fn mimic_joints_are_coupled_with_a_note() {
     let text = format!(
         "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\">{INERTIAL}</link>\n  <link name=\"c\">{INERTIAL}</link>\n\
         \x20 <joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n\
@@ -124,11 +124,30 @@ fn mimic_joints_are_independent_with_a_warning() {
     );
     let robot = import(&text);
     let w = only(&robot, WarningKind::Mimic, 7, 5);
-    assert!(
-        w.message.contains("joint `j2` mimics `j1` (multiplier -1, offset 0); imported as an independent joint"),
-        "{w}"
-    );
+    assert_eq!(w.kind.severity(), lagrange_cad::check::Severity::Note);
+    assert!(w.message.contains("joint `j2` follows `j1`: q = -1 · q_j1 + 0 (a coupling"), "{w}");
+    // Both joints stay coordinates; the coupling (URDF's default offset 0) ties them.
     assert_eq!(robot.model.nv(), 2);
+    let c = &robot.model.couplings()[0].spec;
+    assert_eq!((c.follower.as_str(), c.leader.as_str(), c.multiplier, c.offset), ("j2", "j1", -1.0, 0.0));
+    assert_eq!(robot.model.n_constraint_rows(), 1);
+}
+
+#[test]
+fn a_mimic_defaults_to_multiplier_one_and_a_mimic_of_a_fixed_joint_is_ignored() {
+    let text = format!(
+        "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\">{INERTIAL}</link>\n  <link name=\"c\">{INERTIAL}</link>\n\
+        \x20 <joint name=\"j1\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n\
+        \x20 <joint name=\"j2\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/>\n    <mimic joint=\"j1\"/>\n  </joint>\n</robot>"
+    );
+    let robot = import(&text);
+    let w = only(&robot, WarningKind::MimicIgnored, 7, 5);
+    assert!(w.message.contains("joint `j2` mimics `j1`, but it is not a moving joint"), "{w}");
+    assert!(robot.model.couplings().is_empty());
+    let text = text.replace("type=\"fixed\"", "type=\"prismatic\"").replace("<mimic", "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic");
+    let robot = import(&text);
+    let c = &robot.model.couplings()[0].spec;
+    assert_eq!((c.multiplier, c.offset), (1.0, 0.0));
 }
 
 #[test]

@@ -1,5 +1,7 @@
 //! A model rebuilt through [`lagrange::ModelBuilder`] with some links' inertias and
-//! some joints' limits replaced (the model itself is immutable).
+//! some joints' limits replaced (the model itself is immutable). Its loop closures
+//! and joint couplings are kept (their specs name links and joints, which keep their
+//! names).
 
 use std::collections::HashMap;
 
@@ -66,6 +68,12 @@ fn builder(
             spec
         };
         builder.add_joint(spec);
+    }
+    for closure in model.loops() {
+        builder.add_loop(closure.spec.clone());
+    }
+    for coupling in model.couplings() {
+        builder.add_coupling(coupling.spec.clone());
     }
     builder
 }

@@ -74,7 +74,7 @@ use self::raw::RawDescription;
 use crate::format::Format;
 use crate::srdf::{self as srdf_reader, Companion};
 use crate::urdf::UrdfOptions;
-use crate::{Description, ImportError, ImportReport, Robot};
+use crate::{Description, GravitySource, ImportError, ImportReport, Robot};
 
 /// Reads the robot.toml file at `path`. A URDF `source` is read with `options`
 /// (its `package_paths`; the file's `gravity`, if given, replaces the options').
@@ -113,13 +113,14 @@ pub(crate) fn parse_with(
 ) -> Result<Description, ImportError> {
     let doc = Document::parse(text, file)?;
     let raw: RawDescription = doc.deserialize()?;
-    let gravity = match &raw.gravity {
+    let stated = match &raw.gravity {
         Some(values) => {
             let g = checks::numbers(&doc, &[Step::Key("gravity")], values, 3, "[x, y, z] in m/s², world frame")?;
-            Vector3::new(g[0], g[1], g[2])
+            Some(Vector3::new(g[0], g[1], g[2]))
         }
-        None => options.gravity,
+        None => None,
     };
+    let gravity = stated.unwrap_or(options.gravity);
     let (mut robot, urdf) = match (&raw.source, raw.dh.is_empty()) {
         (Some(source), true) => {
             if raw.dh_convention.is_some() {
@@ -132,7 +133,7 @@ pub(crate) fn parse_with(
         (None, false) => {
             let mut report = ImportReport::default();
             let model = dh::model(&doc, &raw.name, raw.dh_convention, &raw.dh, gravity, &mut report)?;
-            (Robot { report, ..Robot::bare(model) }, None)
+            (Robot { report, gravity_source: GravitySource::Unstated, ..Robot::bare(model) }, None)
         }
         (Some(_), false) => {
             return Err(ImportError::ModelSource {
@@ -147,6 +148,11 @@ pub(crate) fn parse_with(
             });
         }
     };
+    if let Some(g) = stated {
+        // A Simscape source takes its tool's gravity; the file's replaces it.
+        robot.model = robot.model.with_gravity(g);
+        robot.gravity_source = GravitySource::File;
+    }
     let model = actuators::apply(&doc, &raw.actuators, &robot.model, &robot.transmissions, &mut robot.report)?;
     robot.model = model.with_name(&raw.name);
     let states = initial::states(&doc, &raw.poses, raw.initial.as_ref(), robot.model.nv())?;

@@ -42,6 +42,7 @@ pub(super) fn read<'a>(
         moving.extend(primitives(d, primitive)?);
     }
     let x_world_joint = follower.x_world_frame;
+    let p_world_base = base.x_world_frame.translation;
     let joint = |name: String, site: Site, base: usize, follower: usize, kind: JointKind, axis_world| Joint {
         name,
         site,
@@ -49,6 +50,7 @@ pub(super) fn read<'a>(
         follower,
         kind,
         x_world_joint,
+        p_world_base,
         axis_world,
         limits: None,
     };

@@ -209,6 +209,7 @@ impl Walk<'_> {
             base,
             follower,
             kind: JointKind::Weld,
+            p_world_base: x_world_joint.translation,
             x_world_joint,
             axis_world: Vector3::z_axis(),
             limits: None,

@@ -413,6 +413,7 @@ fn joint(pair: &Pair, graph: &mut Graph) -> Joint {
         base: pair.base,
         follower: pair.follower,
         kind,
+        p_world_base: x_world_joint.translation,
         x_world_joint,
         axis_world,
         limits: None,

@@ -123,6 +123,12 @@ pub(crate) struct Joint {
     /// Pose of the joint frame in the world at the export pose (`x_world_joint`);
     /// a revolute axis passes through its origin.
     pub(crate) x_world_joint: Transform,
+    /// \[m, world\] origin of the base-side port frame at the export pose: the
+    /// first generation's `<base>` frame (which a well-assembled export places at the
+    /// follower's, [`Self::x_world_joint`]); the joint frame's origin where the file
+    /// gives one frame only (second generation). A cut joint's loop closure puts its
+    /// frame A here.
+    pub(crate) p_world_base: Vector3<f64>,
     /// Unit axis of the motion, in world coordinates at the export pose (ignored
     /// for welds).
     pub(crate) axis_world: Unit<Vector3<f64>>,

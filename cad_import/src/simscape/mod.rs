@@ -17,7 +17,18 @@
 //! - a spanning tree is chosen breadth-first from the root, joints in document
 //!   order; every joint left out closes a loop and is cut, with a
 //!   [`WarningKind::ClosedLoop`](crate::WarningKind::ClosedLoop) warning naming the
-//!   loop (loop-closure constraints are not modelled);
+//!   loop, and kept as a loop closure ([`lagrange::LoopSpec`], named as the joint):
+//!   frame A on the joint's base body at its base port, frame B on its follower at
+//!   the joint frame, both with the joint frame's axes (they coincide at the export
+//!   pose); a revolute primitive is a revolute closure about its axis, a prismatic
+//!   one prismatic, a spherical one spherical, a weld a weld. A loop whose other
+//!   joints are all welds is rigid and gets no closure (the cut changes nothing), nor
+//!   does one primitive of a joint with several (a chain through massless bodies: a
+//!   closure of part of it is not supported), each said in the warning;
+//! - gravity: the file states none, so the exporting tool's default applies
+//!   ([`crate::gravity`]): first generation (0, −9.81, 0) m/s² (SimMechanics' Machine
+//!   Environment block), second (0, 0, −9.80665) m/s² (Simscape Multibody's Mechanism
+//!   Configuration block), in the file's own world frame (never re-oriented);
 //! - bodies that no joint connects to the root are welded to the world at their
 //!   export pose, with a [`WarningKind::InferredJoint`](crate::WarningKind::InferredJoint) warning;
 //! - `q = 0` is the export pose. A link's frame has its body's axes; its origin is
@@ -54,20 +65,18 @@ use std::path::Path;
 
 use nalgebra::Vector3;
 
-use crate::{ImportError, Location, Robot};
+use crate::gravity::{SIMMECHANICS_GRAVITY, SIMSCAPE_MULTIBODY_GRAVITY};
+use crate::{GravitySource, ImportError, Location, Robot};
 
 /// How to read a Simscape Multibody XML file.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Default)]
 pub struct SimscapeOptions {
-    /// [m/s², world frame] gravitational acceleration of the model (the XML does
-    /// not say); (0, 0, −9.81) by default.
-    pub gravity: Vector3<f64>,
-}
-
-impl Default for SimscapeOptions {
-    fn default() -> Self {
-        Self { gravity: Vector3::new(0.0, 0.0, -9.81) }
-    }
+    /// [m/s², the file's world frame] gravitational acceleration to use instead of
+    /// the exporting tool's default. `None` (the default): the file states no gravity,
+    /// so the tool's default applies, first-generation SimMechanics' (0, −9.81, 0)
+    /// ([`crate::gravity::SIMMECHANICS_GRAVITY`]) or Simscape Multibody's
+    /// (0, 0, −9.80665) ([`crate::gravity::SIMSCAPE_MULTIBODY_GRAVITY`]).
+    pub gravity: Option<Vector3<f64>>,
 }
 
 /// The root elements this reader accepts, as [`ImportError::WrongRoot`] lists them.
@@ -93,9 +102,13 @@ pub fn load(path: &Path, options: &SimscapeOptions) -> Result<Robot, ImportError
 pub fn parse_str(text: &str, file: &Path, options: &SimscapeOptions) -> Result<Robot, ImportError> {
     let doc = crate::xml_document::parse(text, file)?;
     let root = doc.root_element();
-    let graph = match root.tag_name().name() {
-        "PhysicalModelingXMLFile" => gen1::read(&doc, file, options)?,
-        "SimMechanicsImportXML" | "SimscapeMultibodyImportXML" => gen2::read(&doc, file, options)?,
+    let (graph, default, source) = match root.tag_name().name() {
+        "PhysicalModelingXMLFile" => {
+            (gen1::read(&doc, file, options)?, SIMMECHANICS_GRAVITY, GravitySource::simmechanics())
+        }
+        "SimMechanicsImportXML" | "SimscapeMultibodyImportXML" => {
+            (gen2::read(&doc, file, options)?, SIMSCAPE_MULTIBODY_GRAVITY, GravitySource::simscape_multibody())
+        }
         found => {
             let p = doc.text_pos_at(root.range().start);
             return Err(ImportError::WrongRoot {
@@ -105,5 +118,8 @@ pub fn parse_str(text: &str, file: &Path, options: &SimscapeOptions) -> Result<R
             });
         }
     };
-    tree::robot(graph, options)
+    match options.gravity {
+        Some(g) => tree::robot(graph, g, GravitySource::Override { by: "the reader's options".to_string() }),
+        None => tree::robot(graph, crate::gravity::vector(default), source),
+    }
 }

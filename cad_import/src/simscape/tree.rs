@@ -9,17 +9,21 @@
 use std::collections::{HashSet, VecDeque};
 
 use lagrange::{BuildError, JointKind as ModelJointKind, JointSpec, JointType, Model, ModelBuilder, PositionLimits};
-use lagrange::{SpatialInertia, Transform};
+use lagrange::{LoopKind, LoopSpec, SpatialInertia, Transform};
 use nalgebra::Vector3;
 
-use super::SimscapeOptions;
 use super::graph::{Body, Graph, JointKind, Limits, orthonormalised};
 use crate::urdf::xml::Site;
-use crate::{Geometry, ImportError, ImportReport, LinkGeometry, Material, Robot, Warning, WarningKind, reader_tail};
+use crate::{Geometry, GravitySource, ImportError, ImportReport, LinkGeometry, Material, Robot, Warning, WarningKind, reader_tail};
 
-/// Turns `graph` into a robot. Errors: two bodies or two joints with one name, a
+/// Turns `graph` into a robot under `gravity` [m/s², the file's world frame], which
+/// came from `gravity_source`. Errors: two bodies or two joints with one name, a
 /// negative mass, a graph without bodies.
-pub(crate) fn robot(graph: Graph, options: &SimscapeOptions) -> Result<Robot, ImportError> {
+pub(crate) fn robot(
+    graph: Graph,
+    gravity: Vector3<f64>,
+    gravity_source: GravitySource,
+) -> Result<Robot, ImportError> {
     check_names(&graph)?;
     check_masses(&graph)?;
     let mut warnings = graph.warnings.clone();
@@ -27,13 +31,18 @@ pub(crate) fn robot(graph: Graph, options: &SimscapeOptions) -> Result<Robot, Im
     let x_world_link = link_placements(&graph, &tree);
 
     let mut builder = ModelBuilder::new(&graph.name);
-    builder.gravity(options.gravity).floating_base(tree.floating);
+    builder.gravity(gravity).floating_base(tree.floating);
     for (b, body) in graph.bodies.iter().enumerate() {
         let x_link_body = x_world_link[b].inverse().compose(&body.x_world_body);
         builder.add_link(&body.name, body_inertia(body, &x_link_body, &mut warnings));
     }
     for edge in &tree.edges {
         builder.add_joint(joint_spec(&graph, edge, &x_world_link, &mut warnings));
+    }
+    for &j in &tree.cuts {
+        if let Some(closure) = cut_loop(&graph, &tree, &x_world_link, j, &mut warnings) {
+            builder.add_loop(closure);
+        }
     }
     for (b, body) in graph.bodies.iter().enumerate() {
         let x_link_body = x_world_link[b].inverse().compose(&body.x_world_body);
@@ -54,7 +63,7 @@ pub(crate) fn robot(graph: Graph, options: &SimscapeOptions) -> Result<Robot, Im
     let mut report = ImportReport { warnings };
     // In file order, as a compiler lists its warnings.
     report.warnings.sort_by_key(|w| w.location.as_ref().map_or((u32::MAX, u32::MAX), |l| (l.line, l.column)));
-    Ok(Robot { model, visuals, collisions, materials, transmissions: Vec::new(), report })
+    Ok(Robot { model, visuals, collisions, materials, transmissions: Vec::new(), report, gravity_source })
 }
 
 /// A spanning tree of the joint graph.
@@ -67,6 +76,11 @@ struct Tree {
     floating: bool,
     /// Tree edges in the order they were found (breadth-first from the root).
     edges: Vec<Edge>,
+    /// Per body, the index in [`Self::edges`] of the edge that reaches it (`None`
+    /// for the root).
+    parent_edge: Vec<Option<usize>>,
+    /// The graph joints left out because they close loops, in the order found.
+    cuts: Vec<usize>,
 }
 
 /// One joint of the tree.
@@ -99,8 +113,8 @@ enum EdgeJoint {
 }
 
 /// The spanning tree, breadth-first from the root, each body's joints in
-/// document order. Joints left out close loops and are warned about; so are
-/// joints the reader could not map, which are left out too.
+/// document order. Joints left out close loops ([`Tree::cuts`], closed by
+/// [`cut_loop`]); joints the reader could not map are left out too, with a warning.
 fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, ImportError> {
     let n = graph.bodies.len();
     let (root, floating) = match graph.bodies.iter().position(|b| b.is_ground) {
@@ -125,6 +139,7 @@ fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, Imp
     let mut visited = vec![false; n];
     let mut used = vec![false; graph.joints.len()];
     let mut edges: Vec<Edge> = Vec::new();
+    let mut cuts = Vec::new();
     let mut queue = VecDeque::new();
     visited[root] = true;
     queue.push_back(root);
@@ -179,7 +194,7 @@ fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, Imp
                 used[j] = true;
                 let (other, reversed) = if joint.base == body { (joint.follower, false) } else { (joint.base, true) };
                 if visited[other] {
-                    warn_loop(graph, &edges, &parent_edge, j, warnings);
+                    cuts.push(j);
                     continue;
                 }
                 visited[other] = true;
@@ -189,7 +204,7 @@ fn spanning_tree(graph: &Graph, warnings: &mut Vec<Warning>) -> Result<Tree, Imp
             }
         }
     }
-    Ok(Tree { root, floating, edges })
+    Ok(Tree { root, floating, edges, parent_edge, cuts })
 }
 
 /// `name`, or `name#2`, `name#3`… if it is taken; the result is taken then.
@@ -204,9 +219,23 @@ fn unique_name(name: &str, taken: &mut HashSet<String>) -> String {
     candidate
 }
 
-/// A [`WarningKind::ClosedLoop`] warning for cut joint `j`, naming the loop's bodies.
-fn warn_loop(graph: &Graph, edges: &[Edge], parent_edge: &[Option<usize>], j: usize, warnings: &mut Vec<Warning>) {
-    let Some(joint) = graph.joints.get(j) else { return };
+/// Cut joint `j` as a loop closure, with a [`WarningKind::ClosedLoop`] warning naming
+/// the loop's bodies and saying how it is closed. Frame A is on the joint's base
+/// body at its base port ([`super::graph::Joint::p_world_base`]), frame B on its
+/// follower at the joint frame, both with the joint frame's axes, so that at the
+/// export pose (q = 0) they coincide as far as the file's two ports do. `None`, with
+/// the warning saying why, when the loop is rigid (every tree joint of it a weld: the
+/// cut changes nothing) or the joint is one primitive of a chain through massless
+/// bodies (a closure of part of a chain is not supported).
+fn cut_loop(
+    graph: &Graph,
+    tree: &Tree,
+    x_world_link: &[Transform],
+    j: usize,
+    warnings: &mut Vec<Warning>,
+) -> Option<LoopSpec> {
+    let (edges, parent_edge) = (&tree.edges, &tree.parent_edge);
+    let joint = graph.joints.get(j)?;
     // Bodies from `b` up to the root.
     let up = |mut b: usize| {
         let mut path = vec![b];
@@ -238,18 +267,64 @@ fn warn_loop(graph: &Graph, edges: &[Edge], parent_edge: &[Option<usize>], j: us
         }
     };
     let top = from_base.iter().find(|b| from_follower.contains(b));
-    let rigid = joint.kind == JointKind::Weld && loop_bodies.iter().filter(|b| Some(*b) != top).all(welded);
-    let consequence = if rigid {
-        "every joint of the loop is a weld, so the cut changes nothing"
-    } else {
-        "its loop-closure constraint is not modelled"
+    let rigid = loop_bodies.iter().filter(|b| Some(*b) != top).all(welded);
+    let body = |b: usize| graph.bodies.get(b);
+    let chained = body(joint.base).is_some_and(|b| b.is_synthetic) || body(joint.follower).is_some_and(|b| b.is_synthetic);
+    let kind = match joint.kind {
+        JointKind::Revolute => LoopKind::Revolute,
+        JointKind::Prismatic => LoopKind::Prismatic,
+        JointKind::Spherical => LoopKind::Spherical,
+        JointKind::Weld | JointKind::Unsupported { .. } => LoopKind::Weld,
     };
+    let (consequence, closure) = if rigid && joint.kind == JointKind::Weld {
+        ("every joint of the loop is a weld, so the cut changes nothing".to_string(), None)
+    } else if rigid {
+        ("every other joint of the loop is a weld, so the bodies it joins are one rigid body and the cut changes nothing".to_string(), None)
+    } else if chained {
+        let chain = chain_primitives(graph, joint);
+        (
+            format!(
+                "it is one primitive of a joint with the primitives {chain}, modelled as a chain through massless bodies; a loop closure of that primitive set is not supported, so its loop-closure constraint is not modelled"
+            ),
+            None,
+        )
+    } else {
+        let identity = Transform::identity();
+        let rotation = joint.x_world_joint.rotation;
+        let x_world_a = Transform::new(rotation, joint.p_world_base);
+        let in_link = |b: usize, x: &Transform| orthonormalised(x_world_link.get(b).unwrap_or(&identity).inverse().compose(x));
+        let spec = LoopSpec {
+            name: joint.name.clone(),
+            link_a: graph.bodies[joint.base].name.clone(),
+            x_link_a_frame: in_link(joint.base, &x_world_a),
+            link_b: graph.bodies[joint.follower].name.clone(),
+            x_link_b_frame: in_link(joint.follower, &joint.x_world_joint),
+            kind,
+            axis: rotation.tr_mul(&joint.axis_world.into_inner()),
+        };
+        (format!(" and closed by a {} loop-closure constraint ({} rows)", kind.name(), kind.rows()), Some(spec))
+    };
+    let consequence = if closure.is_some() { consequence } else { format!(" ({consequence})") };
     let message = format!(
-        "joint `{}` closes the kinematic loop {}; it is cut to make a tree ({consequence})",
+        "joint `{}` closes the kinematic loop {}; it is cut to make a tree{consequence}",
         joint.name,
         names.join(" → ")
     );
     warnings.push(joint.site.warning(WarningKind::ClosedLoop, message));
+    closure
+}
+
+/// The primitives of the multi-primitive joint `joint` is part of, as `(revolute,
+/// prismatic)`: the graph joints named `{joint}/{primitive}{i}`.
+fn chain_primitives(graph: &Graph, joint: &super::graph::Joint) -> String {
+    let prefix = joint.name.rsplit_once('/').map_or(joint.name.as_str(), |(p, _)| p);
+    let words: Vec<&str> = graph
+        .joints
+        .iter()
+        .filter_map(|j| j.name.strip_prefix(prefix)?.strip_prefix('/'))
+        .map(|rest| rest.trim_end_matches(|c: char| c.is_ascii_digit()))
+        .collect();
+    format!("({})", words.join(", "))
 }
 
 /// Each body's link frame in the world at the export pose (`x_world_link`).

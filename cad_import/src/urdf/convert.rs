@@ -1,5 +1,6 @@
 //! The validated model: raw links and joints → [`lagrange::Model`], with the
-//! physical warnings (inertia defects, massless moving bodies, odd limits, mimic).
+//! physical warnings (inertia defects, massless moving bodies, odd limits), and the
+//! `<mimic>` couplings.
 
 use lagrange::{BuildError, JointKind, JointSpec, JointType, Model, ModelBuilder, PositionLimits, SpatialInertia};
 use nalgebra::Vector3;
@@ -18,6 +19,9 @@ pub(crate) fn model(raw: &RawRobot, gravity: Vector3<f64>, report: &mut ImportRe
     }
     for joint in &raw.joints {
         builder.add_joint(joint_spec(joint, report));
+    }
+    for coupling in couplings(raw, report) {
+        builder.add_coupling(coupling);
     }
     let model = builder.build().map_err(|source| build_error(source, raw))?;
     warn_massless_bodies(&model, raw, report);
@@ -75,14 +79,53 @@ fn joint_spec(joint: &RawJoint, report: &mut ImportReport) -> JointSpec {
             None => {}
         }
     }
-    if let Some(mimic) = &joint.mimic {
+    spec
+}
+
+/// The `<mimic>`s as couplings `q_follower = multiplier · q_leader + offset` (URDF's
+/// defaults: multiplier 1, offset 0), each noted ([`WarningKind::Mimic`]); one whose
+/// follower or leader is not a moving joint with one degree of freedom, or that
+/// follows itself, is imported independent with a [`WarningKind::MimicIgnored`]
+/// warning.
+fn couplings(raw: &RawRobot, report: &mut ImportReport) -> Vec<lagrange::CouplingSpec> {
+    let scalar = |name: &str| {
+        raw.joints.iter().find(|j| j.name == name).is_some_and(|j| matches!(j.joint_type, JointType::Moving(k) if k.is_scalar()))
+    };
+    let mut out = Vec::new();
+    for joint in &raw.joints {
+        let Some(mimic) = &joint.mimic else { continue };
+        let problem = if !scalar(&joint.name) {
+            Some("it is not a moving joint with one degree of freedom".to_string())
+        } else if !raw.joints.iter().any(|j| j.name == mimic.joint) {
+            Some(format!("no joint is called `{}`", mimic.joint))
+        } else if !scalar(&mimic.joint) {
+            Some(format!("`{}` is not a moving joint with one degree of freedom", mimic.joint))
+        } else if mimic.joint == joint.name {
+            Some("a joint cannot follow itself".to_string())
+        } else {
+            None
+        };
+        if let Some(problem) = problem {
+            let message = format!(
+                "joint `{}` mimics `{}`, but {problem}; imported as an independent joint",
+                joint.name, mimic.joint
+            );
+            report.warnings.push(mimic.site.warning(WarningKind::MimicIgnored, message));
+            continue;
+        }
         let message = format!(
-            "joint `{}` mimics `{}` (multiplier {}, offset {}); imported as an independent joint",
-            joint.name, mimic.joint, mimic.multiplier, mimic.offset
+            "joint `{}` follows `{}`: q = {} · q_{} + {} (a coupling; `--mimic independent` frees it)",
+            joint.name, mimic.joint, mimic.multiplier, mimic.joint, mimic.offset
         );
         report.warnings.push(mimic.site.warning(WarningKind::Mimic, message));
+        out.push(lagrange::CouplingSpec {
+            follower: joint.name.clone(),
+            leader: mimic.joint.clone(),
+            multiplier: mimic.multiplier,
+            offset: mimic.offset,
+        });
     }
-    spec
+    out
 }
 
 /// Position limits of a revolute or prismatic joint (URDF's defaults: 0), kept but

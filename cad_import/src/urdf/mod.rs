@@ -5,8 +5,11 @@
 //! `<limit>`, `<dynamics>` (kept in [`lagrange::JointDynamics`]), visuals and
 //! collisions with their materials, robot-level materials and transmissions (a
 //! `<mechanicalReduction>` becomes the joint's [`lagrange::Actuator::gear_ratio`];
-//! URDF has no rotor inertia, so the armature stays 0). `<mimic>` joints are imported as independent joints
-//! with a warning (as Pinocchio does). `planar` joints are rejected.
+//! URDF has no rotor inertia, so the armature stays 0). `<mimic joint multiplier offset>` couples its joint
+//! to the leader, `q = multiplier · q_leader + offset` (defaults 1 and 0, as the URDF
+//! specification gives them), a [`lagrange::CouplingSpec`] noted in the report
+//! (Pinocchio's `buildModel` leaves it independent; `lagrange --mimic independent`
+//! does too). `planar` joints are rejected.
 //! Meshes are located (see [`UrdfOptions::package_paths`]) but not loaded.
 //!
 //! Xacro: a file whose name ends in `.xacro` (`robot.urdf.xacro`) or whose root
@@ -108,5 +111,5 @@ fn read(
         (Some(l), Some(origins)) => (origins.rank(l).unwrap_or(usize::MAX), l.line, l.column),
         (Some(l), None) => (0, l.line, l.column),
     });
-    Ok(Robot { model, visuals, collisions, materials, transmissions, report })
+    Ok(Robot { model, visuals, collisions, materials, transmissions, report, gravity_source: crate::GravitySource::Unstated })
 }

@@ -11,8 +11,10 @@ pub struct UrdfOptions {
     /// package NAME itself (its folder name or its `package.xml` says NAME) or
     /// contains a folder NAME. The URDF's folder and its ancestors are searched after.
     pub package_paths: Vec<PathBuf>,
-    /// [m/s², world frame] gravitational acceleration of the model (URDF does not
-    /// say); (0, 0, −9.81) by default.
+    /// [m/s², world frame] gravitational acceleration of a URDF or DH model (neither
+    /// format can state it); (0, 0, −9.81) by default. A Simscape file is not read
+    /// with it: it takes its exporting tool's default ([`crate::gravity`]); a
+    /// robot.toml's `gravity` replaces both.
     pub gravity: Vector3<f64>,
     /// `(name, value)` of the xacro args `$(arg name)` reads when the file is xacro
     /// (see [`crate::xacro`]); they win over `<xacro:arg>` defaults.
