@@ -122,6 +122,7 @@ fn text_report(
         model.nv(),
         model.total_mass()
     );
+    out += &crate::inspect::constraints(model, &lagrange::configuration::neutral(model), "export");
     if !applied.is_empty() {
         let _ = writeln!(out, "\nRepairs ({}):", applied.len());
         for repair in applied {

@@ -38,6 +38,11 @@ pub fn run(path: &Path, args: &ConvertArgs, load: &LoadArgs) -> Result<(), Sourc
     for warning in &robot.report.warnings {
         eprintln!("warning: {warning}");
     }
+    if args.to == Target::Urdf {
+        for warning in urdf_losses(&robot.model) {
+            eprintln!("warning: {warning}");
+        }
+    }
     let extension = match args.to {
         Target::Urdf => "urdf",
         Target::RobotToml => "robot.toml",
@@ -57,6 +62,27 @@ pub fn run(path: &Path, args: &ConvertArgs, load: &LoadArgs) -> Result<(), Sourc
         println!("Wrote {}", output.display());
     }
     Ok(())
+}
+
+/// What a URDF cannot say about `model`: a gravity other than URDF readers' (0, 0,
+/// −9.81) m/s², and loop closures (named). Couplings are written as `<mimic>`.
+pub fn urdf_losses(model: &lagrange::Model) -> Vec<String> {
+    let mut out = Vec::new();
+    let g = model.gravity();
+    if g != nalgebra::Vector3::new(0.0, 0.0, -9.81) {
+        out.push(format!(
+            "URDF cannot state gravity: the model's ({}, {}, {}) m/s² is lost (readers take (0, 0, -9.81)); `--to robot.toml` keeps it",
+            g.x, g.y, g.z
+        ));
+    }
+    if !model.loops().is_empty() {
+        let names: Vec<String> = model.loops().iter().map(|l| format!("`{}` ({})", l.name(), l.kind().name())).collect();
+        out.push(format!(
+            "URDF cannot state loop closures: {} are lost (the URDF is the spanning tree); `--to robot.toml` keeps them as [[loop]]",
+            names.join(", ")
+        ));
+    }
+    out
 }
 
 /// `dir/name.EXT` for input `dir/name.xml` (a built-in: `NAME.EXT` here).

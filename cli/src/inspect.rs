@@ -47,7 +47,8 @@ pub fn run(model_path: &Path, load: &LoadArgs) -> Result<(), SourceError> {
     let _ = writeln!(out);
     let _ = writeln!(out, "Total mass      {:.6} kg ({:.6} kg moving)", model.total_mass(), model.moving_mass());
     let _ = writeln!(out, "Centre of mass  {} m at the neutral configuration, moving bodies (world frame)", vec3(&com));
-    let _ = writeln!(out, "Gravity         {} m/s²", vec3(&model.gravity()));
+    let _ = writeln!(out, "Gravity         {} m/s² ({})", vec3(&model.gravity()), loaded.robot.gravity_source);
+    out += &constraints(model, &loaded.initial_q, "initial");
     write_actuators(&mut out, model);
     write_states(&mut out, &loaded);
     write_collision(&mut out, &loaded);
@@ -62,6 +63,49 @@ pub fn run(model_path: &Path, load: &LoadArgs) -> Result<(), SourceError> {
     }
     print!("{out}");
     Ok(())
+}
+
+/// The loop closures (name, kind, links, rows) and couplings (follower = m · leader +
+/// o), with the rank of their rows and the mechanism's freedoms (nv − rank) at `q`,
+/// the `pose` pose; empty without any. Starts with a blank line.
+pub fn constraints(model: &Model, q: &DVector<f64>, pose: &str) -> String {
+    let mut out = String::new();
+    if !model.has_constraints() {
+        return out;
+    }
+    let mut data = Data::new(model);
+    let rank = lagrange::constraint_rank(model, &mut data, q);
+    let residual = lagrange::constraint_residual(model, &mut data, q).amax();
+    let _ = writeln!(
+        out,
+        "\nConstraints: {} rows, rank {rank} at the {pose} pose (open by {residual:.3e} m or rad there): {} of {} degrees of freedom remain",
+        model.n_constraint_rows(),
+        model.nv().saturating_sub(rank),
+        model.nv()
+    );
+    if !model.loops().is_empty() {
+        let _ = writeln!(out, "  Loop closures ({}):", model.loops().len());
+        let width = model.loops().iter().map(|l| l.name().chars().count()).max().unwrap_or(0);
+        for l in model.loops() {
+            let _ = writeln!(
+                out,
+                "    {:width$}  {:11}  {} → {}  {} rows",
+                l.name(),
+                l.kind().name(),
+                l.spec.link_a,
+                l.spec.link_b,
+                l.kind().rows()
+            );
+        }
+    }
+    if !model.couplings().is_empty() {
+        let _ = writeln!(out, "  Couplings ({}):", model.couplings().len());
+        for c in model.couplings() {
+            let c = &c.spec;
+            let _ = writeln!(out, "    {} = {} · {} + {}", c.follower, c.multiplier, c.leader, c.offset);
+        }
+    }
+    out
 }
 
 /// One line per joint whose actuator is not ideal (or that declares URDF

@@ -3,8 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use clap::Args;
-use lagrange_cad::Description;
+use clap::{Args, ValueEnum};
+use lagrange_cad::{Description, GravitySource};
+use nalgebra::Vector3;
 use lagrange_cad::urdf::UrdfOptions;
 
 /// Options shared by every command that reads a model.
@@ -28,6 +29,46 @@ pub struct LoadArgs {
     /// not for `builtin:` robots.
     #[arg(long, value_name = "FILE")]
     pub srdf: Option<PathBuf>,
+    /// How URDF `<mimic>` joints move: `coupled` (the default), each following its
+    /// leader as q = multiplier · q_leader + offset, or `independent`, each a free
+    /// coordinate of its own (as Pinocchio's buildModel reads them).
+    #[arg(long, value_enum, value_name = "MODE")]
+    pub mimic: Option<Mimic>,
+    /// Gravitational acceleration X,Y,Z [m/s², in the file's world frame] instead of
+    /// the model's (a Simscape export takes its tool's default, a URDF (0, 0, −9.81)).
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_gravity, allow_hyphen_values = true)]
+    pub gravity: Option<Gravity>,
+}
+
+/// How `<mimic>` joints move (`--mimic`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Mimic {
+    /// Each follows its leader (an equality constraint).
+    Coupled,
+    /// Each is a free coordinate (the couplings are dropped).
+    Independent,
+}
+
+/// [m/s², world frame] a gravity given on the command line (`--gravity X,Y,Z`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gravity(pub Vector3<f64>);
+
+/// `X,Y,Z` as three finite numbers [m/s²]; the error says what was expected.
+pub fn parse_gravity(text: &str) -> Result<Gravity, String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let expected = "expected three numbers X,Y,Z in m/s² (the file's world frame), e.g. 0,0,-9.81";
+    if parts.len() != 3 {
+        return Err(format!("`{text}` has {} components; {expected}", parts.len()));
+    }
+    let mut g = [0.0; 3];
+    for (slot, part) in g.iter_mut().zip(&parts) {
+        *slot = part
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("`{part}` in `{text}` is not a finite number; {expected}"))?;
+    }
+    Ok(Gravity(Vector3::new(g[0], g[1], g[2])))
 }
 
 impl LoadArgs {
@@ -103,8 +144,22 @@ pub fn load(path: &Path, args: &LoadArgs) -> Result<Description, SourceError> {
         (None, Some(srdf)) => lagrange_cad::load_with_srdf(path, &args.urdf_options(), srdf)?,
         (None, None) => lagrange_cad::load(path, &args.urdf_options())?,
     };
+    let mut description = apply_model_options(description, args);
     if !args.floating_base {
         return Ok(description);
     }
-    description.with_floating_base().map_err(|e| SourceError::Floating(Box::new(e)))
+    description = description.with_floating_base().map_err(|e| SourceError::Floating(Box::new(e)))?;
+    Ok(description)
+}
+
+/// `--mimic independent` drops the couplings; `--gravity` replaces the gravity.
+fn apply_model_options(mut description: Description, args: &LoadArgs) -> Description {
+    if args.mimic == Some(Mimic::Independent) {
+        description.robot.model = description.robot.model.without_couplings();
+    }
+    if let Some(Gravity(g)) = args.gravity {
+        description.robot.model = description.robot.model.with_gravity(g);
+        description.robot.gravity_source = GravitySource::Override { by: "--gravity".to_string() };
+    }
+    description
 }

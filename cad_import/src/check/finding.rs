@@ -56,6 +56,12 @@ pub enum FindingKind {
     UnreadableMesh,
     /// A mesh that is not closed: the mesh-based checks of its link were skipped.
     OpenMesh,
+    /// A loop closure or coupling that no configuration near the export pose meets
+    /// ([`lagrange::project_configuration`] fails): the loop cannot be assembled.
+    LoopCannotClose,
+    /// A loop closure or coupling open at the export pose by more than 1e-9 (m or rad):
+    /// the initial state is projected onto it.
+    LoopOpenAtExport,
 }
 
 /// A suggested fix: what to do, and the repair that does it automatically, if any.

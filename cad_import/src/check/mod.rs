@@ -4,7 +4,8 @@
 //! ([`Severity::Error`]: an indefinite tensor, a joint that moves nothing) and what is
 //! unphysical or suspicious ([`Severity::Warning`]: a broken triangle inequality, a
 //! tensor orders of magnitude off its mesh's, a centre of mass outside the mesh, a
-//! millimetre mesh, inverted limits, missing meshes). Each [`Finding`] names the link
+//! millimetre mesh, inverted limits, missing meshes), and whether the loop closures and
+//! couplings can be met near the export pose (an error when they cannot). Each [`Finding`] names the link
 //! or joint, the place in the source file when the import's warnings give it (the
 //! warning is kept in the finding), the numbers with their units and the suggested
 //! [`Fix`], with the [`RepairKind`] that applies it. [`repair`] applies the repairs
@@ -33,6 +34,7 @@
 //! assert!(check::check(&repaired, &CheckOptions::default()).can_simulate());
 //! ```
 
+mod closure;
 mod context;
 mod finding;
 mod geometry;
@@ -48,7 +50,7 @@ mod twin;
 
 pub use finding::{CheckReport, Finding, FindingKind, Fix, Severity};
 pub use options::CheckOptions;
-pub(crate) use rebuild::floating as floating_model;
+pub(crate) use rebuild::{floating as floating_model, with_loops};
 pub use repair::{Repair, RepairOptions, repair};
 pub use repair_kind::RepairKind;
 
@@ -66,6 +68,7 @@ fn report(cx: &context::Context) -> CheckReport {
     mass::findings(cx, &mut findings);
     geometry::findings(cx, &mut findings);
     limits::findings(cx, &mut findings);
+    closure::findings(cx, &mut findings);
     findings.sort_by_key(|f| std::cmp::Reverse(f.severity));
     CheckReport { findings }
 }

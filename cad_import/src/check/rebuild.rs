@@ -24,6 +24,15 @@ pub(crate) fn floating(model: &Model) -> Result<Model, BuildError> {
     builder(model, &HashMap::new(), &HashMap::new()).floating_base(true).build()
 }
 
+/// `model` with the loop closures `loops` added to its own (as [`rebuilt`] rebuilds it).
+pub(crate) fn with_loops(model: &Model, loops: Vec<lagrange::LoopSpec>) -> Result<Model, BuildError> {
+    let mut builder = builder(model, &HashMap::new(), &HashMap::new());
+    for closure in loops {
+        builder.add_loop(closure);
+    }
+    builder.build()
+}
+
 fn builder(
     model: &Model,
     inertias: &HashMap<String, SpatialInertia>,

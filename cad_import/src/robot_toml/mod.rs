@@ -49,7 +49,19 @@
 //! restitution = 0.0           # in [0, 1]; 0 by default
 //! [collision.link.link2]      # one link's surface; a key it omits is the table's
 //! friction = 0.3
+//!
+//! [[loop]]                    # a loop closure between two links (see `loops`); repeatable
+//! name = "closure"
+//! link_a = "link1"            # frame A's link
+//! link_b = "link2"            # frame B's link
+//! kind = "revolute"           # revolute, prismatic, cylindrical, spherical, planar or weld
+//! axis = [0.0, 0.0, 1.0]      # frame A's axes; [0, 0, 1] by default
+//! xyz_a = [1.0, 0.0, 0.0]     # m, frame A in link_a (rpy_a in rad); zero by default
+//! xyz_b = [0.0, 0.0, 0.0]     # m, frame B in link_b (rpy_b in rad); zero by default
 //! ```
+//!
+//! `gravity`, when given, replaces the source's (a Simscape source's tool default
+//! too); the loops of a Simscape source are kept, and `[[loop]]` adds to them.
 //!
 //! Exactly one of `source` and `[[dh]]` gives the model. Every table rejects keys it
 //! does not define; every error names the file, line and column, the key or table,
@@ -62,6 +74,7 @@ mod collision;
 mod dh;
 mod document;
 mod initial;
+mod loops;
 mod raw;
 mod source;
 
@@ -154,6 +167,7 @@ pub(crate) fn parse_with(
         robot.gravity_source = GravitySource::File;
     }
     let model = actuators::apply(&doc, &raw.actuators, &robot.model, &robot.transmissions, &mut robot.report)?;
+    let model = loops::apply(&doc, &raw.loops, &model)?;
     robot.model = model.with_name(&raw.name);
     let states = initial::states(&doc, &raw.poses, raw.initial.as_ref(), robot.model.nv())?;
     let collision = collision::collision(&doc, raw.collision.as_ref(), &robot.model)?;

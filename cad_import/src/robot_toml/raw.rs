@@ -24,6 +24,23 @@ pub(crate) struct RawDescription {
     pub(crate) poses: BTreeMap<String, Vec<f64>>,
     pub(crate) initial: Option<RawInitial>,
     pub(crate) collision: Option<RawCollision>,
+    #[serde(default, rename = "loop")]
+    pub(crate) loops: Vec<RawLoop>,
+}
+
+/// One `[[loop]]`: a loop closure between two links.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, expecting = "a table")]
+pub(crate) struct RawLoop {
+    pub(crate) name: String,
+    pub(crate) link_a: String,
+    pub(crate) link_b: String,
+    pub(crate) kind: String,
+    pub(crate) axis: Option<Vec<f64>>,
+    pub(crate) xyz_a: Option<Vec<f64>>,
+    pub(crate) rpy_a: Option<Vec<f64>>,
+    pub(crate) xyz_b: Option<Vec<f64>>,
+    pub(crate) rpy_b: Option<Vec<f64>>,
 }
 
 /// `dh_convention`.

@@ -11,7 +11,8 @@ use lagrange::{Actuator, Model};
 /// from the ideal one gets an `[actuators.NAME]` table with the keys that differ
 /// (the gear ratio too, though the URDF's transmission says it, so the file reads on
 /// its own). Motor masses carried by links (`motor_mass`) are part of the written
-/// inertias and are not repeated.
+/// inertias and are not repeated. The gravity is written, and each loop closure as a
+/// `[[loop]]` (URDF can state neither). Couplings are the URDF's `<mimic>`s.
 pub fn to_robot_toml(model: &Model, source: &str) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "# written by lagrange {}", env!("CARGO_PKG_VERSION"));
@@ -57,7 +58,25 @@ pub fn to_robot_toml(model: &Model, source: &str) -> String {
             }
         }
     }
+    for closure in model.loops() {
+        let s = &closure.spec;
+        let _ = writeln!(out, "\n[[loop]]");
+        let _ = writeln!(out, "name = {}", quoted(&s.name));
+        let _ = writeln!(out, "link_a = {}", quoted(&s.link_a));
+        let _ = writeln!(out, "link_b = {}", quoted(&s.link_b));
+        let _ = writeln!(out, "kind = {}", quoted(s.kind.name()));
+        let _ = writeln!(out, "axis = {}", triple(&s.axis.into()));
+        for (suffix, x) in [("a", &s.x_link_a_frame), ("b", &s.x_link_b_frame)] {
+            let _ = writeln!(out, "xyz_{suffix} = {}", triple(&x.translation.into()));
+            let _ = writeln!(out, "rpy_{suffix} = {}", triple(&super::urdf::rpy(&x.rotation)));
+        }
+    }
     out
+}
+
+/// `[x, y, z]` in shortest round-trip form.
+fn triple(v: &[f64; 3]) -> String {
+    format!("[{:?}, {:?}, {:?}]", v[0], v[1], v[2])
 }
 
 /// A TOML basic string.

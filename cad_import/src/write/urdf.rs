@@ -205,6 +205,10 @@ fn write_joint(out: &mut String, model: &Model, id: usize) {
         if d.damping != 0.0 || d.friction != 0.0 {
             let _ = writeln!(out, "    <dynamics damping=\"{}\" friction=\"{}\"/>", d.damping, d.friction);
         }
+        if let Some(c) = model.couplings().iter().map(|c| &c.spec).find(|c| c.follower == joint.name) {
+            let (leader, m, o) = (escape(&c.leader), c.multiplier, c.offset);
+            let _ = writeln!(out, "    <mimic joint=\"{leader}\" multiplier=\"{m}\" offset=\"{o}\"/>");
+        }
     }
     let _ = writeln!(out, "  </joint>");
 }
@@ -221,7 +225,7 @@ fn origin(x: &Transform) -> String {
 /// the yaw from what remains once roll and pitch are taken out, so the angles give
 /// back `r` to rounding even next to the gimbal lock (UR5 files write pitch
 /// 1.570796325), where taking the yaw from the first column alone does not.
-fn rpy(r: &Matrix3<f64>) -> [f64; 3] {
+pub(crate) fn rpy(r: &Matrix3<f64>) -> [f64; 3] {
     let pitch = (-r[(2, 0)]).atan2(r[(0, 0)].hypot(r[(1, 0)]));
     let roll = r[(2, 1)].atan2(r[(2, 2)]);
     let rest = r
