@@ -296,3 +296,91 @@ fn floating_base_true_lets_the_root_float_with_the_poses_and_initial_state_exten
     let fixed = parse("name = \"r\"\n[[dh]]\njoint = \"j\"\nkind = \"revolute\"\na = 1\nalpha = 0\nmass = 1\n");
     assert!(!fixed.model().has_floating_base());
 }
+
+#[test]
+fn a_loop_closes_a_dh_chain_and_round_trips_with_gravity() {
+    use lagrange::{Data, LoopKind, constraint_rank, constraint_residual};
+    // A planar three-link chain whose tip is pinned back to the world at (1, 1): a
+    // four-bar (links 1 m, 1 m, 1 m; ground 1 m) at q = (90°, −90°, −90°).
+    let text = "name = \"fourbar\"\ngravity = [0.0, -9.81, 0.0]\n\
+        [[dh]]\njoint = \"j1\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\ncom = [-0.5, 0.0, 0.0]\n\
+        [[dh]]\njoint = \"j2\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\ncom = [-0.5, 0.0, 0.0]\n\
+        [[dh]]\njoint = \"j3\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\ncom = [-0.5, 0.0, 0.0]\n\
+        [initial]\nq = [1.5707963267948966, -1.5707963267948966, -1.5707963267948966]\n\
+        [[loop]]\nname = \"pin\"\nlink_a = \"link0\"\nlink_b = \"link3\"\nkind = \"revolute\"\nxyz_a = [1.0, 0.0, 0.0]\n";
+    let d = robot_toml::parse_str(text, std::path::Path::new("/nowhere/f.robot.toml"), &UrdfOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let model = d.model();
+    let [closure] = model.loops() else { panic!("one loop") };
+    assert_eq!((closure.name(), closure.kind()), ("pin", LoopKind::Revolute));
+    let mut data = Data::new(model);
+    let residual = constraint_residual(model, &mut data, &d.initial_q).amax();
+    assert!(residual <= 1e-15, "{residual:e}");
+    assert_eq!(constraint_rank(model, &mut data, &d.initial_q), 2);
+    assert_eq!(d.robot.gravity_source, lagrange_cad::GravitySource::File);
+    // Written and read back: the same closure and gravity.
+    let written = lagrange_cad::write::to_robot_toml(model, "unused.urdf");
+    assert!(written.contains("[[loop]]") && written.contains("gravity = [0.0, -9.81, 0.0]"), "{written}");
+}
+
+#[test]
+fn the_wrist_and_our_fourbar_round_trip_through_robot_toml() {
+    use lagrange_cad::write::{UrdfWriteOptions, to_robot_toml, to_urdf};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let files = [
+        root.join("assets/fourbar/fourbar.xml"),
+        lagrange_test_support::kept("sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml"),
+    ];
+    for file in files {
+        let first = lagrange_cad::load(&file, &UrdfOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+        let dir = std::env::temp_dir().join(format!("lagrange_loops_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let urdf = to_urdf(&first.robot, &UrdfWriteOptions { output_dir: Some(dir.clone()) });
+        std::fs::write(dir.join("m.urdf"), urdf).unwrap();
+        let toml = to_robot_toml(first.model(), "m.urdf");
+        let path = dir.join("m.robot.toml");
+        std::fs::write(&path, &toml).unwrap();
+        let second = lagrange_cad::load(&path, &UrdfOptions::default()).unwrap_or_else(|e| panic!("{e}\n{toml}"));
+        let (a, b) = (first.model(), second.model());
+        assert_eq!(a.gravity(), b.gravity(), "{}", file.display());
+        assert_eq!(a.loops().len(), b.loops().len());
+        for (la, lb) in a.loops().iter().zip(b.loops()) {
+            let (sa, sb) = (&la.spec, &lb.spec);
+            assert_eq!((&sa.name, &sa.link_a, &sa.link_b, sa.kind), (&sb.name, &sb.link_a, &sb.link_b, sb.kind));
+            assert!((sa.axis - sb.axis).amax() <= 1e-15);
+            for (xa, xb) in [(sa.x_link_a_frame, sb.x_link_a_frame), (sa.x_link_b_frame, sb.x_link_b_frame)] {
+                assert!((xa.translation - xb.translation).amax() <= 1e-15, "{}", sa.name);
+                assert!((xa.rotation - xb.rotation).amax() <= 1e-14, "{}", sa.name);
+            }
+        }
+        // The closure still closes at the export pose, read back.
+        let mut data = lagrange::Data::new(b);
+        let q = lagrange::configuration::neutral(b);
+        assert!(lagrange::constraint_residual(b, &mut data, &q).amax() <= 1e-12);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+#[test]
+fn check_reports_a_loop_that_cannot_close_as_an_error() {
+    use lagrange_cad::check::{CheckOptions, FindingKind, Severity, check};
+    // Two 1 m links cannot reach a pin 5 m away.
+    let text = "name = \"r\"\n\
+        [[dh]]\njoint = \"j1\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\ncom = [-0.5, 0.0, 0.0]\n\
+        [[dh]]\njoint = \"j2\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\ncom = [-0.5, 0.0, 0.0]\n\
+        [[loop]]\nname = \"far\"\nlink_a = \"link0\"\nlink_b = \"link2\"\nkind = \"spherical\"\nxyz_a = [5.0, 0.0, 0.0]\n";
+    let d = robot_toml::parse_str(text, Path::new("/nowhere/r.robot.toml"), &UrdfOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let report = check(&d.robot, &CheckOptions::default());
+    let f = report.findings.iter().find(|f| f.kind == FindingKind::LoopCannotClose).expect("a finding");
+    assert_eq!(f.severity, Severity::Error);
+    assert!(f.message.contains("loop closure `far` cannot close"), "{}", f.message);
+    assert!(!report.can_simulate());
+    // Reachable but open at q = 0 (a pin at (1.5, 0.5) m, the tip at (2, 0)): a note,
+    // the state is projected.
+    let reachable = text.replace("xyz_a = [5.0, 0.0", "xyz_a = [1.5, 0.5");
+    let d = robot_toml::parse_str(&reachable, Path::new("/nowhere/r.robot.toml"), &UrdfOptions::default()).unwrap();
+    let report = check(&d.robot, &CheckOptions::default());
+    let f = report.findings.iter().find(|f| f.kind == FindingKind::LoopOpenAtExport).expect("a note");
+    assert!(f.message.contains("open by 5.000e-1 m or rad at the export pose; the initial state is projected"), "{}", f.message);
+}

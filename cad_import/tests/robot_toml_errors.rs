@@ -48,7 +48,7 @@ fn unknown_keys_name_the_table_and_what_it_may_hold() {
         ),
         (
             "name = \"r\"\nfoo = 1\n".into(),
-            "2:1: the top-level table: unknown key `foo`; expected one of `name`, `source`, `gravity`, `floating_base`, `dh_convention`, `dh`, `actuators`, `poses`, `initial`, `collision`",
+            "2:1: the top-level table: unknown key `foo`; expected one of `name`, `source`, `gravity`, `floating_base`, `dh_convention`, `dh`, `actuators`, `poses`, `initial`, `collision`, `loop`",
         ),
         (
             with("[actuators.j.dc_motor]\nresistance = 1\ntorque_constant = 1\nback_emf = 1\nbogus = 3\n"),
@@ -262,4 +262,26 @@ fn impossible_collision_values() {
             "9:1: `collision`: unknown key `stiffness`; expected one of `disable`, `friction`, `restitution`, `link`",
         ),
     ]);
+}
+
+#[test]
+fn loop_closures_name_the_link_kind_or_axis_that_is_wrong() {
+    let two = "name = \"r\"\n[[dh]]\njoint = \"j1\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\n\
+               [[dh]]\njoint = \"j2\"\nkind = \"revolute\"\na = 1.0\nalpha = 0.0\nmass = 1.0\n";
+    let case = |extra: &str| format!("{two}{extra}");
+    let unknown_link = case("[[loop]]\nname = \"c\"\nlink_a = \"link0\"\nlink_b = \"hand\"\nkind = \"revolute\"\n");
+    assert_eq!(
+        error(&unknown_link),
+        "17:10: `loop[0].link_b`: the model has no link `hand`; expected one of the model's links (link0, link1_proximal, link1, link2_proximal, link2)"
+    );
+    let kind = case("[[loop]]\nname = \"c\"\nlink_a = \"link0\"\nlink_b = \"link2\"\nkind = \"hinge\"\n");
+    assert_eq!(
+        error(&kind),
+        "18:8: `loop[0].kind`: no loop kind is called `hinge`; expected one of revolute, prismatic, cylindrical, spherical, planar, weld"
+    );
+    let axis = case("[[loop]]\nname = \"c\"\nlink_a = \"link0\"\nlink_b = \"link2\"\nkind = \"revolute\"\naxis = [0, 0, 0]\n");
+    assert_eq!(
+        error(&axis),
+        "19:8: `loop[0].axis`: the axis [0, 0, 0] is zero; expected a non-zero direction [x, y, z] in frame A's axes"
+    );
 }

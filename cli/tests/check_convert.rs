@@ -190,3 +190,51 @@ fn convert_refuses_formats_it_does_not_read() {
     assert!(text(&out.stderr).contains("SDFormat"), "{}", text(&out.stderr));
     assert!(!Path::new("/tmp/never.urdf").exists());
 }
+
+#[test]
+fn inspect_and_check_list_the_loop_closures_and_the_mechanisms_freedoms() {
+    let out = lagrange(&["inspect", "assets/fourbar/fourbar.xml"], None);
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(stdout.contains("Constraints: 5 rows, rank 2 at the initial pose"), "{stdout}");
+    assert!(stdout.contains("1 of 3 degrees of freedom remain"), "{stdout}");
+    assert!(stdout.contains("Coupler--Rocker  revolute     Coupler → Rocker  5 rows"), "{stdout}");
+    assert!(stdout.contains("[0.0000, -9.8100, 0.0000] m/s² (the file states none: the default of the SimMechanics"));
+    let (code, stdout) = check("assets/fourbar/fourbar.xml", &[]);
+    assert_eq!(code, 0, "{stdout}");
+    assert!(stdout.contains("rank 2 at the export pose"), "{stdout}");
+}
+
+#[test]
+fn gravity_and_mimic_flags_change_the_model() {
+    let out = lagrange(&["inspect", "assets/fourbar/fourbar.xml", "--gravity", "0,0,-9.80665"], None);
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("[0.0000, 0.0000, -9.8066] m/s² (overridden by --gravity)"), "{stdout}");
+    let out = lagrange(&["inspect", "assets/fourbar/fourbar.xml", "--gravity", "0,x,1"], None);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("`x` in `0,x,1` is not a finite number; expected three numbers X,Y,Z"));
+    let panda = "assets/cad_samples/urdf_panda_pybullet_placeholder_inertia/urdf/panda.urdf";
+    let coupled = text(&lagrange(&["inspect", panda], None).stdout);
+    assert!(coupled.contains("panda_finger_joint2 = 1 · panda_finger_joint1 + 0"), "{coupled}");
+    let independent = text(&lagrange(&["inspect", panda, "--mimic", "independent"], None).stdout);
+    assert!(!independent.contains("Constraints:"), "{independent}");
+}
+
+#[test]
+fn convert_to_urdf_says_what_urdf_cannot_state() {
+    let dir = std::env::temp_dir().join(format!("lagrange_convert_loops_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let urdf = dir.join("fourbar.urdf");
+    let out = lagrange(&["convert", "assets/fourbar/fourbar.xml", "--to", "urdf", "-o", urdf.to_str().unwrap()], None);
+    let stderr = text(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("URDF cannot state gravity: the model's (0, -9.81, 0) m/s² is lost"), "{stderr}");
+    assert!(stderr.contains("URDF cannot state loop closures: `Coupler--Rocker` (revolute)"), "{stderr}");
+    let toml = dir.join("fourbar.robot.toml");
+    let out = lagrange(&["convert", "assets/fourbar/fourbar.xml", "--to", "robot.toml", "-o", toml.to_str().unwrap()], None);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let back = text(&lagrange(&["inspect", toml.to_str().unwrap()], None).stdout);
+    assert!(back.contains("Coupler--Rocker  revolute"), "{back}");
+    assert!(back.contains("[0.0000, -9.8100, 0.0000] m/s² (stated by the file)"), "{back}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
