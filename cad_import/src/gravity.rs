@@ -35,7 +35,8 @@ pub const SIMMECHANICS_GRAVITY_REFERENCE: &str =
 pub const SIMSCAPE_MULTIBODY_GRAVITY: [f64; 3] = [0.0, 0.0, -9.80665];
 
 /// Where [`SIMSCAPE_MULTIBODY_GRAVITY`] is documented.
-pub const SIMSCAPE_MULTIBODY_GRAVITY_REFERENCE: &str = "https://www.mathworks.com/help/sm/ref/mechanismconfiguration.html";
+pub const SIMSCAPE_MULTIBODY_GRAVITY_REFERENCE: &str =
+    "https://www.mathworks.com/help/sm/ref/mechanismconfiguration.html";
 
 /// Where a model's gravity came from.
 #[derive(Clone, Debug, PartialEq)]

@@ -382,5 +382,9 @@ fn check_reports_a_loop_that_cannot_close_as_an_error() {
     let d = robot_toml::parse_str(&reachable, Path::new("/nowhere/r.robot.toml"), &UrdfOptions::default()).unwrap();
     let report = check(&d.robot, &CheckOptions::default());
     let f = report.findings.iter().find(|f| f.kind == FindingKind::LoopOpenAtExport).expect("a note");
-    assert!(f.message.contains("open by 5.000e-1 m or rad at the export pose; the initial state is projected"), "{}", f.message);
+    assert!(
+        f.message.contains("open by 5.000e-1 m or rad at the export pose; the initial state is projected"),
+        "{}",
+        f.message
+    );
 }

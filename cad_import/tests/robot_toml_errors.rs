@@ -279,7 +279,8 @@ fn loop_closures_name_the_link_kind_or_axis_that_is_wrong() {
         error(&kind),
         "18:8: `loop[0].kind`: no loop kind is called `hinge`; expected one of revolute, prismatic, cylindrical, spherical, planar, weld"
     );
-    let axis = case("[[loop]]\nname = \"c\"\nlink_a = \"link0\"\nlink_b = \"link2\"\nkind = \"revolute\"\naxis = [0, 0, 0]\n");
+    let axis =
+        case("[[loop]]\nname = \"c\"\nlink_a = \"link0\"\nlink_b = \"link2\"\nkind = \"revolute\"\naxis = [0, 0, 0]\n");
     assert_eq!(
         error(&axis),
         "19:8: `loop[0].axis`: the axis [0, 0, 0] is zero; expected a non-zero direction [x, y, z] in frame A's axes"

@@ -124,10 +124,7 @@ fn the_legs_repaired_keep_their_closure_and_its_rank() {
     let robot = import(&common::kept(LEGS));
     // The export's hip inertias are impossible (negative principal moments), so D(q)
     // is indefinite and the rank in its metric is 0; repaired, it is the rows' own.
-    let options = RepairOptions {
-        repairs: RepairKind::ALL.to_vec(),
-        ..RepairOptions::default()
-    };
+    let options = RepairOptions { repairs: RepairKind::ALL.to_vec(), ..RepairOptions::default() };
     let (repaired, repairs) = repair(&robot, &options).unwrap_or_else(|e| panic!("{e}"));
     assert!(!repairs.is_empty());
     assert_eq!(repaired.model.loops(), robot.model.loops(), "the rebuild keeps the closure");

@@ -144,7 +144,9 @@ fn a_mimic_defaults_to_multiplier_one_and_a_mimic_of_a_fixed_joint_is_ignored() 
     let w = only(&robot, WarningKind::MimicIgnored, 7, 5);
     assert!(w.message.contains("joint `j2` mimics `j1`, but it is not a moving joint"), "{w}");
     assert!(robot.model.couplings().is_empty());
-    let text = text.replace("type=\"fixed\"", "type=\"prismatic\"").replace("<mimic", "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic");
+    let text = text
+        .replace("type=\"fixed\"", "type=\"prismatic\"")
+        .replace("<mimic", "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic");
     let robot = import(&text);
     let c = &robot.model.couplings()[0].spec;
     assert_eq!((c.multiplier, c.offset), (1.0, 0.0));

@@ -76,9 +76,11 @@ pub fn urdf_losses(model: &lagrange::Model) -> Vec<String> {
         ));
     }
     if !model.loops().is_empty() {
-        let names: Vec<String> = model.loops().iter().map(|l| format!("`{}` ({})", l.name(), l.kind().name())).collect();
+        let names: Vec<String> =
+            model.loops().iter().map(|l| format!("`{}` ({})", l.name(), l.kind().name())).collect();
+        let verb = if names.len() == 1 { "is" } else { "are" };
         out.push(format!(
-            "URDF cannot state loop closures: {} are lost (the URDF is the spanning tree); `--to robot.toml` keeps them as [[loop]]",
+            "URDF cannot state loop closures: {} {verb} lost (the URDF is the spanning tree); `--to robot.toml` keeps them as [[loop]]",
             names.join(", ")
         ));
     }

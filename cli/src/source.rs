@@ -4,9 +4,9 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
+use lagrange_cad::urdf::UrdfOptions;
 use lagrange_cad::{Description, GravitySource};
 use nalgebra::Vector3;
-use lagrange_cad::urdf::UrdfOptions;
 
 /// Options shared by every command that reads a model.
 #[derive(Args, Clone, Debug)]

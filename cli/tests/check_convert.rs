@@ -231,7 +231,8 @@ fn convert_to_urdf_says_what_urdf_cannot_state() {
     assert!(stderr.contains("URDF cannot state gravity: the model's (0, -9.81, 0) m/s² is lost"), "{stderr}");
     assert!(stderr.contains("URDF cannot state loop closures: `Coupler--Rocker` (revolute)"), "{stderr}");
     let toml = dir.join("fourbar.robot.toml");
-    let out = lagrange(&["convert", "assets/fourbar/fourbar.xml", "--to", "robot.toml", "-o", toml.to_str().unwrap()], None);
+    let out =
+        lagrange(&["convert", "assets/fourbar/fourbar.xml", "--to", "robot.toml", "-o", toml.to_str().unwrap()], None);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let back = text(&lagrange(&["inspect", toml.to_str().unwrap()], None).stdout);
     assert!(back.contains("Coupler--Rocker  revolute"), "{back}");

@@ -38,12 +38,22 @@ pub(crate) fn apply(doc: &Document, raw: &[RawLoop], model: &Model) -> Result<Mo
         for (key, link) in [("link_a", &l.link_a), ("link_b", &l.link_b)] {
             if !links.contains(&link.as_str()) {
                 let problem = format!("the model has no link `{link}`");
-                return Err(bad_value(doc, &at(key), problem, format!("one of the model's links ({})", links.join(", "))));
+                return Err(bad_value(
+                    doc,
+                    &at(key),
+                    problem,
+                    format!("one of the model's links ({})", links.join(", ")),
+                ));
             }
         }
         let kind = LoopKind::from_name(&l.kind).ok_or_else(|| {
             let names: Vec<&str> = LoopKind::ALL.iter().map(|k| k.name()).collect();
-            bad_value(doc, &at("kind"), format!("no loop kind is called `{}`", l.kind), format!("one of {}", names.join(", ")))
+            bad_value(
+                doc,
+                &at("kind"),
+                format!("no loop kind is called `{}`", l.kind),
+                format!("one of {}", names.join(", ")),
+            )
         })?;
         let vector = |key: &'static str, values: &Option<Vec<f64>>, default: Vector3<f64>, what: &str| match values {
             Some(v) => numbers(doc, &at(key), v, 3, what).map(|v| Vector3::new(v[0], v[1], v[2])),
@@ -52,7 +62,12 @@ pub(crate) fn apply(doc: &Document, raw: &[RawLoop], model: &Model) -> Result<Mo
         let axis = vector("axis", &l.axis, Vector3::z(), "[x, y, z], frame A's axes")?;
         if axis.norm() <= 1e-12 && !matches!(kind, LoopKind::Spherical | LoopKind::Weld) {
             let problem = format!("the axis [{}, {}, {}] is zero", axis.x, axis.y, axis.z);
-            return Err(bad_value(doc, &at("axis"), problem, "a non-zero direction [x, y, z] in frame A's axes".to_string()));
+            return Err(bad_value(
+                doc,
+                &at("axis"),
+                problem,
+                "a non-zero direction [x, y, z] in frame A's axes".to_string(),
+            ));
         }
         let zero = Vector3::zeros();
         let frame = |xyz: &'static str, rpy: &'static str, p: &Option<Vec<f64>>, r: &Option<Vec<f64>>| {

@@ -14,16 +14,15 @@ use nalgebra::Vector3;
 
 use super::graph::{Body, Graph, JointKind, Limits, orthonormalised};
 use crate::urdf::xml::Site;
-use crate::{Geometry, GravitySource, ImportError, ImportReport, LinkGeometry, Material, Robot, Warning, WarningKind, reader_tail};
+use crate::{
+    Geometry, GravitySource, ImportError, ImportReport, LinkGeometry, Material, Robot, Warning, WarningKind,
+    reader_tail,
+};
 
 /// Turns `graph` into a robot under `gravity` [m/s², the file's world frame], which
 /// came from `gravity_source`. Errors: two bodies or two joints with one name, a
 /// negative mass, a graph without bodies.
-pub(crate) fn robot(
-    graph: Graph,
-    gravity: Vector3<f64>,
-    gravity_source: GravitySource,
-) -> Result<Robot, ImportError> {
+pub(crate) fn robot(graph: Graph, gravity: Vector3<f64>, gravity_source: GravitySource) -> Result<Robot, ImportError> {
     check_names(&graph)?;
     check_masses(&graph)?;
     let mut warnings = graph.warnings.clone();
@@ -269,7 +268,8 @@ fn cut_loop(
     let top = from_base.iter().find(|b| from_follower.contains(b));
     let rigid = loop_bodies.iter().filter(|b| Some(*b) != top).all(welded);
     let body = |b: usize| graph.bodies.get(b);
-    let chained = body(joint.base).is_some_and(|b| b.is_synthetic) || body(joint.follower).is_some_and(|b| b.is_synthetic);
+    let chained =
+        body(joint.base).is_some_and(|b| b.is_synthetic) || body(joint.follower).is_some_and(|b| b.is_synthetic);
     let kind = match joint.kind {
         JointKind::Revolute => LoopKind::Revolute,
         JointKind::Prismatic => LoopKind::Prismatic,
@@ -292,7 +292,8 @@ fn cut_loop(
         let identity = Transform::identity();
         let rotation = joint.x_world_joint.rotation;
         let x_world_a = Transform::new(rotation, joint.p_world_base);
-        let in_link = |b: usize, x: &Transform| orthonormalised(x_world_link.get(b).unwrap_or(&identity).inverse().compose(x));
+        let in_link =
+            |b: usize, x: &Transform| orthonormalised(x_world_link.get(b).unwrap_or(&identity).inverse().compose(x));
         let spec = LoopSpec {
             name: joint.name.clone(),
             link_a: graph.bodies[joint.base].name.clone(),

@@ -89,7 +89,10 @@ fn joint_spec(joint: &RawJoint, report: &mut ImportReport) -> JointSpec {
 /// warning.
 fn couplings(raw: &RawRobot, report: &mut ImportReport) -> Vec<lagrange::CouplingSpec> {
     let scalar = |name: &str| {
-        raw.joints.iter().find(|j| j.name == name).is_some_and(|j| matches!(j.joint_type, JointType::Moving(k) if k.is_scalar()))
+        raw.joints
+            .iter()
+            .find(|j| j.name == name)
+            .is_some_and(|j| matches!(j.joint_type, JointType::Moving(k) if k.is_scalar()))
     };
     let mut out = Vec::new();
     for joint in &raw.joints {

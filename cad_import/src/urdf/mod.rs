@@ -111,5 +111,13 @@ fn read(
         (Some(l), Some(origins)) => (origins.rank(l).unwrap_or(usize::MAX), l.line, l.column),
         (Some(l), None) => (0, l.line, l.column),
     });
-    Ok(Robot { model, visuals, collisions, materials, transmissions, report, gravity_source: crate::GravitySource::Unstated })
+    Ok(Robot {
+        model,
+        visuals,
+        collisions,
+        materials,
+        transmissions,
+        report,
+        gravity_source: crate::GravitySource::Unstated,
+    })
 }
