@@ -1,5 +1,7 @@
 //! A model rebuilt through [`lagrange::ModelBuilder`] with some links' inertias and
-//! some joints' limits replaced (the model itself is immutable).
+//! some joints' limits replaced (the model itself is immutable). Its loop closures
+//! and joint couplings are kept (their specs name links and joints, which keep their
+//! names).
 
 use std::collections::HashMap;
 
@@ -20,6 +22,15 @@ pub(crate) fn rebuilt(
 /// world to it, everything else as it was.
 pub(crate) fn floating(model: &Model) -> Result<Model, BuildError> {
     builder(model, &HashMap::new(), &HashMap::new()).floating_base(true).build()
+}
+
+/// `model` with the loop closures `loops` added to its own (as [`rebuilt`] rebuilds it).
+pub(crate) fn with_loops(model: &Model, loops: Vec<lagrange::LoopSpec>) -> Result<Model, BuildError> {
+    let mut builder = builder(model, &HashMap::new(), &HashMap::new());
+    for closure in loops {
+        builder.add_loop(closure);
+    }
+    builder.build()
 }
 
 fn builder(
@@ -66,6 +77,12 @@ fn builder(
             spec
         };
         builder.add_joint(spec);
+    }
+    for closure in model.loops() {
+        builder.add_loop(closure.spec.clone());
+    }
+    for coupling in model.couplings() {
+        builder.add_coupling(coupling.spec.clone());
     }
     builder
 }

@@ -49,7 +49,19 @@
 //! restitution = 0.0           # in [0, 1]; 0 by default
 //! [collision.link.link2]      # one link's surface; a key it omits is the table's
 //! friction = 0.3
+//!
+//! [[loop]]                    # a loop closure between two links (see `loops`); repeatable
+//! name = "closure"
+//! link_a = "link1"            # frame A's link
+//! link_b = "link2"            # frame B's link
+//! kind = "revolute"           # revolute, prismatic, cylindrical, spherical, planar or weld
+//! axis = [0.0, 0.0, 1.0]      # frame A's axes; [0, 0, 1] by default
+//! xyz_a = [1.0, 0.0, 0.0]     # m, frame A in link_a (rpy_a in rad); zero by default
+//! xyz_b = [0.0, 0.0, 0.0]     # m, frame B in link_b (rpy_b in rad); zero by default
 //! ```
+//!
+//! `gravity`, when given, replaces the source's (a Simscape source's tool default
+//! too); the loops of a Simscape source are kept, and `[[loop]]` adds to them.
 //!
 //! Exactly one of `source` and `[[dh]]` gives the model. Every table rejects keys it
 //! does not define; every error names the file, line and column, the key or table,
@@ -62,6 +74,7 @@ mod collision;
 mod dh;
 mod document;
 mod initial;
+mod loops;
 mod raw;
 mod source;
 
@@ -74,7 +87,7 @@ use self::raw::RawDescription;
 use crate::format::Format;
 use crate::srdf::{self as srdf_reader, Companion};
 use crate::urdf::UrdfOptions;
-use crate::{Description, ImportError, ImportReport, Robot};
+use crate::{Description, GravitySource, ImportError, ImportReport, Robot};
 
 /// Reads the robot.toml file at `path`. A URDF `source` is read with `options`
 /// (its `package_paths`; the file's `gravity`, if given, replaces the options').
@@ -113,13 +126,14 @@ pub(crate) fn parse_with(
 ) -> Result<Description, ImportError> {
     let doc = Document::parse(text, file)?;
     let raw: RawDescription = doc.deserialize()?;
-    let gravity = match &raw.gravity {
+    let stated = match &raw.gravity {
         Some(values) => {
             let g = checks::numbers(&doc, &[Step::Key("gravity")], values, 3, "[x, y, z] in m/s², world frame")?;
-            Vector3::new(g[0], g[1], g[2])
+            Some(Vector3::new(g[0], g[1], g[2]))
         }
-        None => options.gravity,
+        None => None,
     };
+    let gravity = stated.unwrap_or(options.gravity);
     let (mut robot, urdf) = match (&raw.source, raw.dh.is_empty()) {
         (Some(source), true) => {
             if raw.dh_convention.is_some() {
@@ -132,7 +146,7 @@ pub(crate) fn parse_with(
         (None, false) => {
             let mut report = ImportReport::default();
             let model = dh::model(&doc, &raw.name, raw.dh_convention, &raw.dh, gravity, &mut report)?;
-            (Robot { report, ..Robot::bare(model) }, None)
+            (Robot { report, gravity_source: GravitySource::Unstated, ..Robot::bare(model) }, None)
         }
         (Some(_), false) => {
             return Err(ImportError::ModelSource {
@@ -147,7 +161,13 @@ pub(crate) fn parse_with(
             });
         }
     };
+    if let Some(g) = stated {
+        // A Simscape source takes its tool's gravity; the file's replaces it.
+        robot.model = robot.model.with_gravity(g);
+        robot.gravity_source = GravitySource::File;
+    }
     let model = actuators::apply(&doc, &raw.actuators, &robot.model, &robot.transmissions, &mut robot.report)?;
+    let model = loops::apply(&doc, &raw.loops, &model)?;
     robot.model = model.with_name(&raw.name);
     let states = initial::states(&doc, &raw.poses, raw.initial.as_ref(), robot.model.nv())?;
     let collision = collision::collision(&doc, raw.collision.as_ref(), &robot.model)?;
