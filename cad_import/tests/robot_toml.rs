@@ -316,7 +316,7 @@ fn a_loop_closes_a_dh_chain_and_round_trips_with_gravity() {
     let mut data = Data::new(model);
     let residual = constraint_residual(model, &mut data, &d.initial_q).amax();
     assert!(residual <= 1e-15, "{residual:e}");
-    assert_eq!(constraint_rank(model, &mut data, &d.initial_q), 2);
+    assert_eq!(constraint_rank(model, &mut data, &d.initial_q), Some(2));
     assert_eq!(d.robot.gravity_source, lagrange_cad::GravitySource::File);
     // Written and read back: the same closure and gravity.
     let written = lagrange_cad::write::to_robot_toml(model, "unused.urdf");

@@ -24,20 +24,21 @@ fn own_fourbar() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(OWN_FOURBAR)
 }
 
-/// [m or rad] the largest residual row at the export pose, and the rank there.
-fn at_export_pose(robot: &Robot) -> (f64, usize) {
+/// [m or rad] the largest residual row at the export pose, and the rank there (`None`
+/// when D(q) is not positive definite).
+fn at_export_pose(robot: &Robot) -> (f64, Option<usize>) {
     let model = &robot.model;
     let q = lagrange::configuration::neutral(model);
     let mut data = Data::new(model);
     let residual = constraint_residual(model, &mut data, &q).amax();
     let rank = constraint_rank(model, &mut data, &q);
     eprintln!(
-        "{}: nv {}, {} closures, {} rows, residual at q = 0 {residual:.3e}, rank {rank}, freedoms {}",
+        "{}: nv {}, {} closures, {} rows, residual at q = 0 {residual:.3e}, rank {rank:?}, freedoms {:?}",
         model.name(),
         model.nv(),
         model.loops().len(),
         model.n_constraint_rows(),
-        model.nv() - rank
+        rank.map(|r| model.nv() - r)
     );
     (residual, rank)
 }
@@ -58,7 +59,7 @@ fn our_fourbar_closes_at_the_export_pose_and_keeps_one_freedom() {
     assert!(residual <= 1e-15, "{residual:e}");
     // 5 rows, 2 independent (a planar loop): one freedom, the crank's.
     assert_eq!(model.n_constraint_rows(), 5);
-    assert_eq!(rank, 2);
+    assert_eq!(rank, Some(2));
     // First-generation SimMechanics' default gravity, in the plane of motion.
     assert_eq!(model.gravity(), Vector3::new(0.0, -9.81, 0.0));
     assert_eq!(robot.gravity_source, GravitySource::simmechanics());
@@ -87,7 +88,7 @@ fn the_fourbar_sample_closes_at_its_export_pose() {
     let (residual, rank) = at_export_pose(&robot);
     // The export writes 6 significant digits of inches: its ports agree to 1e-4 in.
     assert!(residual <= 1e-5 * 0.0254, "{residual:e}");
-    assert_eq!((robot.model.nv(), robot.model.n_constraint_rows(), rank), (3, 5, 2));
+    assert_eq!((robot.model.nv(), robot.model.n_constraint_rows(), rank), (3, 5, Some(2)));
 }
 
 #[test]
@@ -99,7 +100,7 @@ fn the_legs_close_at_their_export_pose() {
     assert!(residual <= 1e-15, "{residual:e}");
     assert_eq!(robot.model.n_constraint_rows(), 5);
     // D(q) is indefinite (impossible hip inertias, in the report): no rank in its metric.
-    assert_eq!(rank, 0);
+    assert_eq!(rank, None);
 }
 
 #[test]
@@ -113,7 +114,10 @@ fn the_wrist_closes_at_its_export_pose() {
     // Both frames sit on the mate's axis point: round-off only.
     assert!(residual <= 1e-12, "{residual:e}");
     assert_eq!(model.n_constraint_rows(), 10);
-    assert!(rank <= model.nv(), "{rank}");
+    // A spherical parallel wrist: two independent rows per closure (the rest are
+    // nearly dependent: the axes miss a common point by about 6e-5 rad), 7 − 4 = 3
+    // freedoms.
+    assert_eq!(rank, Some(4));
     assert_eq!(model.gravity(), Vector3::new(0.0, 0.0, -9.80665));
     assert_eq!(robot.gravity_source, GravitySource::simscape_multibody());
 }
@@ -123,7 +127,7 @@ fn the_legs_repaired_keep_their_closure_and_its_rank() {
     use lagrange_cad::check::{RepairKind, RepairOptions, repair};
     let robot = import(&common::kept(LEGS));
     // The export's hip inertias are impossible (negative principal moments), so D(q)
-    // is indefinite and the rank in its metric is 0; repaired, it is the rows' own.
+    // is indefinite and the rank is undefined; repaired, it is the rows' own.
     let options = RepairOptions { repairs: RepairKind::ALL.to_vec(), ..RepairOptions::default() };
     let (repaired, repairs) = repair(&robot, &options).unwrap_or_else(|e| panic!("{e}"));
     assert!(!repairs.is_empty());
@@ -133,7 +137,7 @@ fn the_legs_repaired_keep_their_closure_and_its_rank() {
     assert!(residual <= 1e-14, "{residual:e}");
     // The loop's tree joints are three (hip roll, hip yaw and the ankle's); the
     // knee's 5 rows leave them rank 3.
-    assert_eq!(rank, 3);
+    assert_eq!(rank, Some(3));
 }
 
 #[test]

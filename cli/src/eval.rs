@@ -168,7 +168,9 @@ pub fn run(
     friction: &FrictionArgs,
     load: &LoadArgs,
 ) -> Result<(), EvalError> {
-    let loaded = source::load(model_path, load)?;
+    // Pinocchio's contract: coupled joints are independent unless asked.
+    let load = LoadArgs { mimic: Some(load.mimic.unwrap_or(source::Mimic::Independent)), ..load.clone() };
+    let loaded = source::load(model_path, &load)?;
     for warning in loaded.warnings() {
         eprintln!("warning: {warning}");
     }

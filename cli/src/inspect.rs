@@ -76,13 +76,19 @@ pub fn constraints(model: &Model, q: &DVector<f64>, pose: &str) -> String {
     let mut data = Data::new(model);
     let rank = lagrange::constraint_rank(model, &mut data, q);
     let residual = lagrange::constraint_residual(model, &mut data, q).amax();
-    let _ = writeln!(
-        out,
-        "\nConstraints: {} rows, rank {rank} at the {pose} pose (open by {residual:.3e} m or rad there): {} of {} degrees of freedom remain",
-        model.n_constraint_rows(),
-        model.nv().saturating_sub(rank),
-        model.nv()
-    );
+    let rows = model.n_constraint_rows();
+    let _ = match rank {
+        Some(rank) => writeln!(
+            out,
+            "\nConstraints: {rows} rows, rank {rank} at the {pose} pose (open by {residual:.3e} m or rad there): {} of {} degrees of freedom remain",
+            model.nv().saturating_sub(rank),
+            model.nv()
+        ),
+        None => writeln!(
+            out,
+            "\nConstraints: {rows} rows at the {pose} pose (open by {residual:.3e} m or rad there); their rank is undefined: the mass matrix is not positive definite there (impossible inertias: see `lagrange check`)"
+        ),
+    };
     if !model.loops().is_empty() {
         let _ = writeln!(out, "  Loop closures ({}):", model.loops().len());
         let width = model.loops().iter().map(|l| l.name().chars().count()).max().unwrap_or(0);

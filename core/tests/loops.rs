@@ -121,7 +121,7 @@ fn four_bar_closes_at_its_poses_with_one_degree_of_freedom() {
     for (name, q) in &robot.poses {
         let residual = constraint_residual(&robot.model, &mut data, q).amax();
         assert!(residual < 1e-15, "{name}: residual {residual:e}");
-        assert_eq!(constraint_rank(&robot.model, &mut data, q), 2, "{name}");
+        assert_eq!(constraint_rank(&robot.model, &mut data, q), Some(2), "{name}");
     }
 }
 

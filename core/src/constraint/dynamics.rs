@@ -74,8 +74,10 @@ pub(crate) fn factor(data: &mut Data, locked: Option<&[bool]>) {
         Some(cholesky) => {
             cholesky.solve_mut(&mut c.minv_jt);
             c.mass = cholesky.unpack();
+            c.positive_definite = true;
         }
         None => {
+            c.positive_definite = false;
             // Not positive definite (a massless chain): no acceleration is defined;
             // the simulator's NaN guard reports it.
             c.minv_jt.fill(f64::NAN);
@@ -96,13 +98,15 @@ pub(crate) fn correct(data: &mut Data) {
 
 /// The number of independent equality rows at `q` (in the kinetic-energy metric,
 /// [`super::RANK_TOLERANCE`]): the mechanism keeps `nv − rank` degrees of freedom.
-pub fn constraint_rank(model: &Model, data: &mut Data, q: &DVector<f64>) -> usize {
+/// `None` when D(q) is not positive definite there (impossible inertias: there is no
+/// kinetic-energy metric to measure independence in).
+pub fn constraint_rank(model: &Model, data: &mut Data, q: &DVector<f64>) -> Option<usize> {
     if !model.has_constraints() {
-        return 0;
+        return Some(0);
     }
     forward_kinematics(model, data, q);
     fill_jacobian(model, data);
     crba(model, data, q);
     factor(data, None);
-    data.constraints.decomposition.rank()
+    data.constraints.positive_definite.then(|| data.constraints.decomposition.rank())
 }

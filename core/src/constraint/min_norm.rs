@@ -6,10 +6,14 @@
 
 use nalgebra::{DMatrix, DVector};
 
-/// Eigenvalues below this fraction of the largest are taken as zero: the rows they
-/// belong to are dependent (a planar loop's out-of-plane rows, the iCub wrist's
-/// axes that miss a common point by 6e-5 rad). In J's terms, directions with a
-/// singular value below 1e-4 of the largest (mass-weighted) are redundant.
+/// Eigenvalues of the Delassus matrix below this fraction of the largest are taken as
+/// zero: the rows they belong to are dependent (a planar loop's out-of-plane rows; a
+/// spherical linkage's point rows, which its axis rows imply). Measured at the export
+/// poses: the iCub wrist's two closures have 4 eigenvalues ≥ 0.10 of the largest and
+/// the other 6 ≤ 1.1e-13 (its axes miss a common point, so these are not exactly
+/// zero); the iCub legs' knee 3 ≥ 3.5e-3, then ≤ 4e-17; the four-bar 2, then
+/// round-off. 1e-8 sits in the middle of those gaps. A dependent direction left in
+/// would take a multiplier of its round-off divided by ~1e-13.
 pub const RANK_TOLERANCE: f64 = 1e-8;
 
 /// The buffers of a decomposition `A = V Λ Vᵀ`.

@@ -23,8 +23,8 @@ mod rows;
 
 use nalgebra::{DMatrix, DVector};
 
-pub(crate) use dynamics::enforce;
 pub use dynamics::{constrained_aba, constraint_rank};
+pub(crate) use dynamics::enforce;
 pub use min_norm::RANK_TOLERANCE;
 pub use project::{CLOSURE_TOLERANCE, ProjectionError, project_configuration, project_velocity};
 pub(crate) use project::{project_configuration_holding, project_velocity_holding};
@@ -64,6 +64,8 @@ pub struct ConstraintData {
     /// A configuration being projected, nq.
     pub(crate) q: DVector<f64>,
     pub(crate) decomposition: min_norm::Decomposition,
+    /// Whether the last factorisation found D positive definite.
+    pub(crate) positive_definite: bool,
 }
 
 impl ConstraintData {
@@ -84,6 +86,7 @@ impl ConstraintData {
             step: DVector::zeros(nv),
             q: DVector::zeros(model.nq()),
             decomposition: min_norm::Decomposition::new(m),
+            positive_definite: false,
         }
     }
 }
