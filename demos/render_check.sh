@@ -70,19 +70,22 @@ render push push
 render ragdoll ragdoll
 render urdf_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0
 render robot_toml_rr_arm urdf_viewer assets/rr_arm.robot.toml --wave
-# CAD exports kept in the repository: a Simscape 2G parallel wrist (loops cut) and the
-# Simscape 1G iCub legs (left-leg inertias repaired from their right twins). (The Fusion
-# 360 xacro is a base on two wheels: spinning wheels change no pixel, so it is checked
-# by the tests, not here.)
-render simscape_icub_wrist urdf_viewer assets/cad_samples/sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml --wave
-render simscape_icub_legs urdf_viewer assets/cad_samples/sm1g_icub_heidelberg01_legs_creo/LEGS_MECHANISM.xml --repair mirror-twin --wave
+# CAD exports kept in the repository, their loops closed and shown: a Simscape 2G
+# parallel wrist (two loop closures) and the Simscape 1G iCub legs (a knee closure;
+# left-leg inertias repaired from their right twins), free under their tool's gravity;
+# our own SI four-bar (Simscape 1G) swinging in its plane. (The Fusion 360 xacro is a
+# base on two wheels: spinning wheels change no pixel, so it is checked by the tests,
+# not here.)
+render simscape_icub_wrist urdf_viewer assets/cad_samples/sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml --free
+render simscape_icub_legs urdf_viewer assets/cad_samples/sm1g_icub_heidelberg01_legs_creo/LEGS_MECHANISM.xml --repair mirror-twin --free
+render simscape_fourbar urdf_viewer assets/fourbar/fourbar.xml --free
 if [ -d "$samples" ]; then
     render sample_onshape_arm urdf_viewer "$samples/urdf_onshape_adjustable_height_arm/robot.urdf" --wave
     render sample_panda urdf_viewer "$samples/urdf_panda_pybullet_placeholder_inertia/urdf/panda.urdf" --wave
     render sample_puma_negative_ixx urdf_viewer "$samples/urdf_puma560_handmade_bad/puma560_negative_ixx.urdf" --wave
     render sample_sw_arm urdf_viewer "$samples/urdf_sw_exporter_robotic_arm/urdf/Robotic_Arm_URDF.urdf" --wave
     render sample_ur5_classic urdf_viewer "$samples/urdf_ur5_classic/urdf/ur5.urdf" --wave
-    render sample_simscape_fourbar urdf_viewer "$samples/sm1g_fourbar_proe_lbm_in/fourbar.xml" --wave
+    render sample_simscape_fourbar urdf_viewer "$samples/sm1g_fourbar_proe_lbm_in/fourbar.xml" --free
     render sample_simscape_pendulum urdf_viewer "$samples/sm2g_v2_pendulum_solidworks_step/full assembly.xml" --wave
     # Not well-formed XML: a clear error and status 1.
     set +e
@@ -120,6 +123,8 @@ if $docs; then
     "$bin/gallery" --frames 150 --screenshot docs/gallery.png > /dev/null 2>&1 || fail "docs/gallery.png"
     "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0 --frames 90 --screenshot docs/urdf_viewer_ur5.png > /dev/null 2>&1 || fail "docs/urdf_viewer_ur5.png"
     "$bin/rapier_side_by_side" --frames 150 --screenshot docs/rapier_side_by_side.png > /dev/null 2>&1 || fail "docs/rapier_side_by_side.png"
+    "$bin/urdf_viewer" assets/fourbar/fourbar.xml --free --frames 60 --screenshot docs/urdf_viewer_fourbar.png > /dev/null 2>&1 || fail "docs/urdf_viewer_fourbar.png"
+    "$bin/urdf_viewer" assets/cad_samples/sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml --free --frames 60 --screenshot docs/urdf_viewer_icub_wrist.png > /dev/null 2>&1 || fail "docs/urdf_viewer_icub_wrist.png"
     for demo in quadruped push ragdoll; do
         "$bin/$demo" --frames 150 --screenshot "docs/$demo.png" > /dev/null 2>&1 || fail "docs/$demo.png"
     done

@@ -30,7 +30,7 @@ pub struct LagrangeGizmos {
     /// and an arrow of its force on the robot, 1 cm per N.
     pub contacts: bool,
     /// Each loop closure: a 1.5 cm magenta ball where the cut joint closes the loop
-    /// (frame B's origin), its axis as a magenta line 0.3 m long through frame A, and a
+    /// (frame B's origin), its axis as a magenta line 8 cm long through frame A, and a
     /// red line from A to B when they are apart.
     pub loops: bool,
 }
@@ -46,6 +46,9 @@ const TORQUE: f32 = 0.25;
 
 /// \[m\] radius of a loop closure's ball.
 const CLOSURE: f32 = 0.015;
+/// \[m\] half length of a loop closure's axis (linkages are often small: a wrist's
+/// closures are centimetres apart).
+const CLOSURE_AXIS: f32 = 0.04;
 
 /// \[m\] radius of a contact ball.
 const CONTACT: f32 = 0.01;
@@ -95,7 +98,7 @@ pub(crate) fn draw_loops(
             if !matches!(l.kind(), lagrange::LoopKind::Spherical | lagrange::LoopKind::Weld) {
                 let axis = vec3(&(a.rotation * l.axis.into_inner()));
                 let through = |s: f32| global.transform_point(vec3(&a.translation) + s * axis);
-                gizmos.line(through(-AXIS), through(AXIS), color);
+                gizmos.line(through(-CLOSURE_AXIS), through(CLOSURE_AXIS), color);
             }
             if p_a.distance(p_b) > 1e-4 {
                 gizmos.line(p_a, p_b, Color::srgb(1.0, 0.1, 0.1));
