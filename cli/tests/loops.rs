@@ -110,3 +110,113 @@ fn eval_adds_the_constrained_quantities_beside_the_tree_s() {
     let tree_out = eval("builtin:rr_payload", &json!({"states": [{}]}), &[]);
     assert!(tree_out.get("loops").is_none() && tree_out["results"][0].get("constrained_aba").is_none());
 }
+
+/// G: the 9 × 8 map from the Panda's reduced velocities to its full ones, built from
+/// the joint names alone (`panda_finger_joint2` mimics `panda_finger_joint1`, multiplier
+/// 1, offset 0, in the URDF).
+fn panda_coupling_map(full: &[String], reduced: &[String]) -> nalgebra::DMatrix<f64> {
+    let mut g = nalgebra::DMatrix::zeros(full.len(), reduced.len());
+    for (i, name) in full.iter().enumerate() {
+        let leader = if name == "panda_finger_joint2" { "panda_finger_joint1" } else { name.as_str() };
+        g[(i, reduced.iter().position(|r| r == leader).unwrap())] = 1.0;
+    }
+    g
+}
+
+fn names(v: &serde_json::Value) -> Vec<String> {
+    v.as_array().unwrap().iter().map(|n| n.as_str().unwrap().to_string()).collect()
+}
+
+fn matrix(v: &serde_json::Value) -> nalgebra::DMatrix<f64> {
+    let rows = v.as_array().unwrap();
+    let n = numbers(v);
+    nalgebra::DMatrix::from_row_slice(rows.len(), n.len() / rows.len(), &n)
+}
+
+/// Relative agreement to 1e-12 of the largest entry.
+fn assert_close(what: &str, got: &nalgebra::DMatrix<f64>, expected: &nalgebra::DMatrix<f64>) {
+    assert_eq!(got.shape(), expected.shape(), "{what}");
+    let error = (got - expected).amax() / expected.amax().max(1.0);
+    assert!(error < 1e-12, "{what}: relative error {error:e}\n{got}\n{expected}");
+}
+
+#[test]
+fn eval_with_coupled_mimic_is_the_reduced_model_built_by_hand() {
+    let panda = "assets/cad_samples/urdf_panda_pybullet_placeholder_inertia/urdf/panda.urdf";
+    // Reduced states (8 coordinates): the fingers open 1 and 3 cm, moving.
+    let reduced_states = [
+        (
+            [0.3, -0.7, 0.2, -2.1, 0.4, 1.6, -0.5, 0.01],
+            [0.5, -0.3, 0.8, 0.2, -0.6, 0.4, 1.1, 0.02],
+            [1.0, 0.5, -0.7, 0.3, 0.9, -1.2, 0.4, 0.1],
+            [2.0, -5.0, 1.5, 3.0, -0.4, 0.8, 0.2, 4.0],
+        ),
+        (
+            [-1.1, 0.4, -0.6, -1.0, -0.9, 2.4, 1.3, 0.03],
+            [-0.2, 0.7, -0.4, 0.9, 0.3, -0.8, 0.5, -0.05],
+            [0.0, -0.4, 0.6, 1.5, -0.3, 0.2, -1.0, -0.2],
+            [-3.0, 12.0, -2.0, 7.0, 0.5, -0.3, 0.1, -2.0],
+        ),
+    ];
+    let states = json!({"states": reduced_states.iter().map(|(q, qd, qdd, tau)| json!({"q": q, "qd": qd, "qdd": qdd, "tau": tau})).collect::<Vec<_>>()});
+    let coupled = eval(panda, &states, &["--mimic", "coupled"]);
+    let reduced_names = names(&coupled["joint_names"]);
+    assert_eq!(coupled["dof"], json!(8));
+    assert_eq!(coupled["followers"], json!(["panda_finger_joint2"]));
+    assert!(!reduced_names.iter().any(|n| n == "panda_finger_joint2"), "{reduced_names:?}");
+
+    // The independent model (the default, Pinocchio's) at the expanded states q = G q_r
+    // (offset 0), q̇ = G q̇_r, q̈ = G q̈_r; τ = G τ_r would load the follower, so the
+    // independent rnea is asked at q̈ = G q̈_r and folded with Gᵀ.
+    let independent_names = names(&eval(panda, &json!({"states": [{}]}), &[])["joint_names"]);
+    assert_eq!(independent_names.len(), 9);
+    let g = panda_coupling_map(&independent_names, &reduced_names);
+    let vector = |v: &[f64; 8]| nalgebra::DMatrix::from_column_slice(8, 1, v);
+    let expand = |v: &[f64; 8]| (&g * vector(v)).as_slice().to_vec();
+    let full_states = json!({"states": reduced_states.iter().flat_map(|(q, qd, qdd, _)| [
+        json!({"q": expand(q), "qd": expand(qd), "qdd": expand(qdd)}),
+        json!({"q": expand(q), "qd": expand(qd)}),
+    ]).collect::<Vec<_>>()});
+    let full = eval(panda, &full_states, &[]);
+    assert!(full.get("followers").is_none());
+    for (k, (_, _, _, tau)) in reduced_states.iter().enumerate() {
+        let (at_qdd, at_rest) = (&full["results"][2 * k], &full["results"][2 * k + 1]);
+        let result = &coupled["results"][k];
+        let column = |v: &serde_json::Value| nalgebra::DMatrix::from_column_slice(numbers(v).len(), 1, &numbers(v));
+        let d = matrix(&at_qdd["mass_matrix"]);
+        let reduced_mass = g.transpose() * &d * &g;
+        assert_close("mass_matrix = Gᵀ D G", &matrix(&result["mass_matrix"]), &reduced_mass);
+        assert_close(
+            "coriolis_matrix = Gᵀ C G",
+            &matrix(&result["coriolis_matrix"]),
+            &(g.transpose() * matrix(&at_qdd["coriolis_matrix"]) * &g),
+        );
+        assert_close("bias = Gᵀ b", &column(&result["bias"]), &(g.transpose() * column(&at_qdd["bias"])));
+        assert_close("gravity = Gᵀ φ", &column(&result["gravity"]), &(g.transpose() * column(&at_qdd["gravity"])));
+        assert_close("rnea = Gᵀ rnea(G q̈_r)", &column(&result["rnea"]), &(g.transpose() * column(&at_qdd["rnea"])));
+        // aba: Gᵀ D G q̈_r = τ_r − Gᵀ (b + friction), the latter the rnea at q̈ = 0.
+        let rhs = vector(tau) - g.transpose() * column(&at_rest["rnea"]);
+        let aba = reduced_mass.clone().cholesky().unwrap().solve(&rhs);
+        assert_close("aba", &column(&result["aba"]), &aba);
+        // The follower's force: what its joint must supply for q̈ = G q̈_r with no
+        // command of its own, (D G q̈_r + b + friction)_f.
+        let follower = independent_names.iter().position(|n| n == "panda_finger_joint2").unwrap();
+        let needed = &d * &g * &aba + column(&at_rest["rnea"]);
+        let force = numbers(&result["follower_forces"]);
+        assert_eq!(force.len(), 1);
+        let error = (force[0] - needed[follower]).abs() / needed[follower].abs().max(1.0);
+        assert!(error < 1e-12, "follower force {} vs {} N", force[0], needed[follower]);
+        assert_eq!(result["kinetic_energy"], at_qdd["kinetic_energy"]);
+    }
+}
+
+#[test]
+fn eval_with_independent_mimic_is_the_default_pinocchio_contract() {
+    let panda = "assets/cad_samples/urdf_panda_pybullet_placeholder_inertia/urdf/panda.urdf";
+    let states = json!({"states": [{"q": [0.3, -0.7, 0.2, -2.1, 0.4, 1.6, -0.5, 0.01, 0.02]}]});
+    let default = eval(panda, &states, &[]);
+    let independent = eval(panda, &states, &["--mimic", "independent"]);
+    assert_eq!(default, independent);
+    assert_eq!(default["dof"], json!(9));
+    assert!(default.get("followers").is_none() && default["results"][0].get("follower_forces").is_none());
+}
