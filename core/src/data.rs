@@ -57,6 +57,9 @@ pub struct Data {
     /// A 6 × nv Jacobian: [`crate::frame_jacobian`], [`crate::point_jacobian`],
     /// [`crate::center_of_mass_jacobian`] write their result here.
     pub jacobian: Matrix6xX<f64>,
+    /// The time derivative J̇ of a frame's Jacobian (6 × nv, rows as `jacobian` in world
+    /// axes): [`crate::frame_jacobian_time_variation`].
+    pub jacobian_dot: Matrix6xX<f64>,
     /// Motion-subspace columns in world axes (about the world origin), one per velocity
     /// coordinate: [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub s_world: Vec<Motion>,
@@ -75,6 +78,9 @@ pub struct Data {
     /// angular momentum about the centre of mass [kg m²/s], world axes), so that
     /// `h_g = A_g q̇`: [`crate::centroidal_map`].
     pub centroidal_map: Matrix6xX<f64>,
+    /// A task's Jacobian, Λ, μ, p and the chapter's D_X, C_X, φ_X:
+    /// [`crate::operational_space`].
+    pub operational_space: crate::OperationalSpace,
     /// The loop closures' and couplings' rows, multipliers and solver buffers
     /// ([`crate::constraint`]).
     pub constraints: crate::constraint::ConstraintData,
@@ -105,6 +111,7 @@ impl Data {
             aba_c: vec![Motion::zero(); nb],
             aba_multi: vec![(Matrix6::zeros(), Matrix6::zeros(), Vector6::zeros()); nb],
             jacobian: Matrix6xX::zeros(nv),
+            jacobian_dot: Matrix6xX::zeros(nv),
             s_world: vec![Motion::zero(); nv],
             composite_world: vec![SpatialInertia::zero(); nb],
             s_dot_world: vec![Motion::zero(); nv],
@@ -112,6 +119,7 @@ impl Data {
             christoffel: vec![0.0; nv * nv * nv],
             coriolis: DMatrix::zeros(nv, nv),
             centroidal_map: Matrix6xX::zeros(nv),
+            operational_space: crate::OperationalSpace::new(nv),
             constraints: crate::constraint::ConstraintData::new(model),
         }
     }

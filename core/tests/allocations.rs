@@ -81,6 +81,12 @@ fn hot_algorithms_do_not_allocate() {
                 frame_jacobian_derivative_times_velocity(&model, d, &q, &qd, frame, Expressed::World);
             }),
         ),
+        (
+            "frame_jacobian_time_variation",
+            Box::new(|d| {
+                frame_jacobian_time_variation(&model, d, &q, &qd, frame);
+            }),
+        ),
         ("body_com_jacobian", Box::new(|d| body_com_jacobian(&model, d, &q, 3))),
         ("center_of_mass_jacobian", Box::new(|d| center_of_mass_jacobian(&model, d, &q))),
         (
@@ -97,6 +103,20 @@ fn hot_algorithms_do_not_allocate() {
     }
     // The counter itself works: a Vec allocates.
     assert!(allocations_in(|| drop(std::hint::black_box(vec![1u8; 16]))) > 0);
+}
+
+#[test]
+fn operational_space_does_not_allocate() {
+    // The Puma's full task is square (D_X, C_X, φ_X too); its position task is redundant.
+    let puma = lagrange::robots::puma560::robot();
+    let model = &puma.model;
+    let (q, qd) = (puma.pose("qn").unwrap().clone(), nalgebra::DVector::from_element(6, 0.4));
+    let tool = model.frames().len() - 1;
+    let mut data = Data::new(model);
+    for task in [Task::position(tool), Task::full(tool)] {
+        let count = allocations_in(|| assert!(operational_space(model, &mut data, &q, &qd, &task).is_ok()));
+        assert_eq!(count, 0, "operational_space with rows {:?} allocated {count} times", task.rows());
+    }
 }
 
 #[test]

@@ -10,7 +10,9 @@ mod coriolis;
 mod crba;
 mod energy;
 mod jacobian;
+mod jacobian_derivative;
 mod kinematics;
+mod operational_space;
 mod rnea;
 
 pub use aba::{aba, aba_with_external};
@@ -21,8 +23,12 @@ pub use coriolis::coriolis_matrix;
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};
 pub use jacobian::{body_com_jacobian, frame_jacobian, point_jacobian};
+pub use jacobian_derivative::frame_jacobian_time_variation;
 pub use kinematics::{
     Expressed, forward_kinematics, forward_kinematics_motion, frame_classical_acceleration,
     frame_jacobian_derivative_times_velocity, frame_placement, frame_velocity, update_frame_placements,
+};
+pub use operational_space::{
+    DEFAULT_MAX_CONDITION, OperationalSpace, OperationalSpaceError, Task, TaskMatrix, TaskVector, operational_space,
 };
 pub use rnea::{bias, gravity_vector, rnea, rnea_with_external};
