@@ -21,24 +21,24 @@ use crate::eval_reduction::Reduction;
 use crate::friction_args::FrictionArgs;
 use crate::source::{self, LoadArgs};
 
-/// The states file. Other fields (a reference file's outputs, say) are ignored with
-/// a warning.
+/// The states file (also `opspace`'s). Other fields (a reference file's outputs, say)
+/// are ignored with a warning.
 #[derive(Deserialize)]
-struct StatesFile {
+pub(crate) struct StatesFile {
     /// Order of the joint vectors in this file and in the output.
-    joint_names: Option<Vec<String>>,
-    states: Vec<State>,
+    pub(crate) joint_names: Option<Vec<String>>,
+    pub(crate) states: Vec<State>,
     #[serde(flatten)]
     other: BTreeMap<String, serde_json::Value>,
 }
 
 /// One state; a missing vector is zero.
 #[derive(Deserialize)]
-struct State {
+pub(crate) struct State {
     q: Option<Vec<f64>>,
-    qd: Option<Vec<f64>>,
-    qdd: Option<Vec<f64>>,
-    tau: Option<Vec<f64>>,
+    pub(crate) qd: Option<Vec<f64>>,
+    pub(crate) qdd: Option<Vec<f64>>,
+    pub(crate) tau: Option<Vec<f64>>,
     #[serde(flatten)]
     other: BTreeMap<String, serde_json::Value>,
 }
@@ -177,14 +177,7 @@ pub fn run(
     let model = &friction.apply(loaded.model());
     let urdf_dynamics = urdf_dynamics && !friction.no_friction;
     let path = states_path.display().to_string();
-    let text = read_states(states_path).map_err(|source| EvalError::Read { path: path.clone(), source })?;
-    let file: StatesFile = serde_json::from_str(&text).map_err(|e| EvalError::Json {
-        path: path.clone(),
-        line: e.line(),
-        column: e.column(),
-        message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
-    })?;
-    warn_ignored(&file, &path);
+    let file = read_states_file(states_path)?;
     let reduction = Reduction::new(model);
     let order = Order::new(model, joint_order(model, reduction.as_ref(), file.joint_names.as_deref(), &path)?);
     let mut data = Data::new(model);
@@ -193,9 +186,7 @@ pub fn run(
         let vector = |field: &'static str, values: &Option<Vec<f64>>| {
             to_model_order(values, &order.v, DVector::zeros(model.nv()), &path, index, field)
         };
-        let neutral = lagrange::configuration::neutral(model);
-        let mut q = to_model_order(&state.q, &order.q, neutral, &path, index, "q")?;
-        check_quaternions(model, &order, &q, &path, index)?;
+        let mut q = configuration(model, &order, state, &path, index)?;
         let (mut qd, mut qdd) = (vector("qd", &state.qd)?, vector("qdd", &state.qdd)?);
         let tau = vector("tau", &state.tau)?;
         if let Some(r) = &reduction {
@@ -258,6 +249,35 @@ fn warn_ignored(file: &StatesFile, path: &str) {
     }
 }
 
+/// The states file at `states_path` (`-` is standard input), parsed; warns about the
+/// fields it ignores.
+pub(crate) fn read_states_file(states_path: &Path) -> Result<StatesFile, EvalError> {
+    let path = states_path.display().to_string();
+    let text = read_states(states_path).map_err(|source| EvalError::Read { path: path.clone(), source })?;
+    let file: StatesFile = serde_json::from_str(&text).map_err(|e| EvalError::Json {
+        path: path.clone(),
+        line: e.line(),
+        column: e.column(),
+        message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
+    })?;
+    warn_ignored(&file, &path);
+    Ok(file)
+}
+
+/// State `index`'s configuration in the model's order: the neutral one when absent,
+/// its quaternions checked.
+pub(crate) fn configuration(
+    model: &Model,
+    order: &Order,
+    state: &State,
+    path: &str,
+    index: usize,
+) -> Result<DVector<f64>, EvalError> {
+    let q = to_model_order(&state.q, &order.q, lagrange::configuration::neutral(model), path, index, "q")?;
+    check_quaternions(model, order, &q, path, index)?;
+    Ok(q)
+}
+
 fn read_states(path: &Path) -> std::io::Result<String> {
     if path == Path::new("-") {
         let mut text = String::new();
@@ -277,7 +297,7 @@ fn listed_joints(model: &Model, reduction: Option<&Reduction>) -> Vec<usize> {
 
 /// The model's joint indices in the file's order (`joint_names`, else the model's),
 /// without the free-flyer root.
-fn joint_order(
+pub(crate) fn joint_order(
     model: &Model,
     reduction: Option<&Reduction>,
     names: Option<&[String]>,
@@ -311,17 +331,17 @@ fn joint_order(
 
 /// The file's layout: the free-flyer root's block first (7 q, 6 v), then each joint of
 /// `joints` with its own entries (1, or 4 q and 3 v for a spherical joint).
-struct Order {
+pub(crate) struct Order {
     /// Model joint indices after the root, in the file's order.
-    joints: Vec<usize>,
+    pub(crate) joints: Vec<usize>,
     /// `v[k]`: the model's index of the file's k-th velocity entry.
-    v: Vec<usize>,
+    pub(crate) v: Vec<usize>,
     /// `q[k]`: the model's index of the file's k-th configuration entry.
     q: Vec<usize>,
 }
 
 impl Order {
-    fn new(model: &Model, joints: Vec<usize>) -> Self {
+    pub(crate) fn new(model: &Model, joints: Vec<usize>) -> Self {
         let root = usize::from(model.has_floating_base());
         let (mut v, mut q) = (Vec::with_capacity(model.nv()), Vec::with_capacity(model.nq()));
         for k in (0..root).chain(joints.iter().copied()) {
@@ -334,7 +354,7 @@ impl Order {
 }
 
 /// The file's `values` in the model's order (`map`, see [`Order`]); `default` when absent.
-fn to_model_order(
+pub(crate) fn to_model_order(
     values: &Option<Vec<f64>>,
     map: &[usize],
     default: DVector<f64>,

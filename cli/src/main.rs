@@ -11,6 +11,7 @@ mod eval_reduction;
 mod font;
 mod friction_args;
 mod inspect;
+mod opspace;
 mod plot;
 mod scene;
 mod simulate;
@@ -66,6 +67,18 @@ enum Command {
         pretty: bool,
         #[command(flatten)]
         friction: friction_args::FrictionArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
+    /// The dynamics of a frame in Cartesian space (chapter 5.3) at given states, as JSON:
+    /// the task Jacobian J (rows x, y, z, rx, ry, rz in world axes) and J̇, Λ = (J D⁻¹ Jᵀ)⁻¹,
+    /// μ and p (Λ Ẍ + μ + p = F with τ = Jᵀ F) and, for a square J, the chapter's D_X, C_X
+    /// (erratum 4) and φ_X. A singular pose is an error that gives the condition number.
+    Opspace {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: opspace::OpspaceArgs,
         #[command(flatten)]
         load: source::LoadArgs,
     },
@@ -147,6 +160,7 @@ fn main() -> ExitCode {
         Command::Eval { model, states, urdf_dynamics, pretty, friction, load } => {
             eval::run(&model, &states, urdf_dynamics, pretty, &friction, &load).map_err(|e| e.to_string())
         }
+        Command::Opspace { model, args, load } => opspace::run(&model, &args, &load).map_err(|e| e.to_string()),
         Command::Simulate { model, args, load } => simulate::run(&model, &args, &load).map_err(|e| e.to_string()),
         Command::Check { model, args, load } => match check::run(&model, &args, &load) {
             Ok(true) => Ok(()),

@@ -82,6 +82,11 @@ impl Task {
         Task { n_rows: 3, ..Task::full(frame) }
     }
 
+    /// Rows 3–5: the orientation of the frame.
+    pub fn orientation(frame: usize) -> Task {
+        Task { rows: [3, 4, 5, 0, 0, 0], n_rows: 3, ..Task::full(frame) }
+    }
+
     /// The same task with another largest accepted condition number.
     pub fn with_max_condition(self, max_condition: f64) -> Task {
         Task { max_condition, ..self }
