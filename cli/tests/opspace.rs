@@ -131,9 +131,11 @@ fn the_rr_arm_planar_task_by_default_frame() {
     assert_eq!(matrix(&r["jacobian"]).shape(), (2, 2));
     assert!(max_rel_error(&r["lambda"], &r["d_x"]) < 1e-12);
     assert!(max_rel_error(&r["p"], &r["phi_x"]) < 1e-12);
-    let (_, position, _) = opspace("builtin:puma560", &json!({"states": [{"q": [0.1, 0.7, -2.9, 0.2, 0.8, 0.3]}]}), &[
-        "--task", "position",
-    ]);
+    let (_, position, _) = opspace(
+        "builtin:puma560",
+        &json!({"states": [{"q": [0.1, 0.7, -2.9, 0.2, 0.8, 0.3]}]}),
+        &["--task", "position"],
+    );
     let r = &position["results"][0];
     assert_eq!(matrix(&r["jacobian"]).shape(), (3, 6));
     assert!(r.get("d_x").is_none(), "a 3 × 6 Jacobian has no D_X");

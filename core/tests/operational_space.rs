@@ -31,7 +31,7 @@ fn random_chain(seed: u64, n: usize) -> Model {
             placement,
             axis,
         );
-        b.add_link(&format!("link{k}"), random_inertia(&mut rng(seed * 100 + k as u64))).add_joint(spec);
+        b.add_link(format!("link{k}"), random_inertia(&mut rng(seed * 100 + k as u64))).add_joint(spec);
     }
     let at = Transform::from_translation(vector(0.4));
     let inertia = SpatialInertia::from_mass_com_inertia(0.5, Vector3::zeros(), nalgebra::Matrix3::zeros());
@@ -93,56 +93,51 @@ fn jacobian_time_variation_is_the_drift_and_the_derivative_of_j() {
     assert!(worst_fd < 1e-9, "J̇ differs from the finite differences by {worst_fd:.2e}");
 }
 
-/// The RR arm with its payload (examples 5.4, 5.5), the planar x, y task of the tip.
+/// The RR arm with its payload (examples 5.4, 5.5), the planar x, y task of the tip,
+/// by the chapter's Jacobian route (5.17)–(5.21): D = Σ m Jᵥᵀ Jᵥ + Σ I J_ωᵀ J_ω and
+/// φ = ∂P/∂q from the Jacobians of the centres of mass, gravity along −y.
 mod rr_closed_form {
     use super::*;
     use lagrange::robots::rr_payload::*;
 
-    const M: f64 = PAYLOAD;
-
-    /// (5.32) with the payload.
-    pub fn d(q2: f64) -> Matrix2<f64> {
-        let c2 = q2.cos();
-        let d11 = I1
-            + I2
-            + M1 * LC1 * LC1
-            + M2 * (L1 * L1 + LC2 * LC2 + 2.0 * L1 * LC2 * c2)
-            + M * (L1 * L1 + L2 * L2 + 2.0 * L1 * L2 * c2);
-        let d12 = I2 + M2 * (LC2 * LC2 + L1 * LC2 * c2) + M * (L2 * L2 + L1 * L2 * c2);
-        Matrix2::new(d11, d12, d12, I2 + M2 * LC2 * LC2 + M * L2 * L2)
+    /// The x, y Jacobian of the point a·(c₁, s₁) + b·(c₁₂, s₁₂): a point of link 1 at a
+    /// from joint 1 (b = 0), or of link 2 at b from joint 2 (a = l₁).
+    pub fn point(a: f64, b: f64, q1: f64, q2: f64) -> Matrix2<f64> {
+        let (s1, c1, s12, c12) = (q1.sin(), q1.cos(), (q1 + q2).sin(), (q1 + q2).cos());
+        Matrix2::new(-a * s1 - b * s12, -b * s12, a * c1 + b * c12, b * c12)
     }
 
-    /// (5.33): h = −(m₂ l₁ l_c2 + m l₁ l₂) sin q₂.
+    /// Its time derivative.
+    pub fn point_dot(a: f64, b: f64, q1: f64, q2: f64, qd: &Vector2<f64>) -> Matrix2<f64> {
+        let (s1, c1, s12, c12) = (q1.sin(), q1.cos(), (q1 + q2).sin(), (q1 + q2).cos());
+        let w12 = qd[0] + qd[1];
+        Matrix2::new(-a * c1 * qd[0] - b * c12 * w12, -b * c12 * w12, -a * s1 * qd[0] - b * s12 * w12, -b * s12 * w12)
+    }
+
+    /// (mass, a, b) of the link 1 and link 2 centres of mass and the payload.
+    const MASSES: [(f64, f64, f64); 3] = [(M1, LC1, 0.0), (M2, L1, LC2), (PAYLOAD, L1, L2)];
+
+    /// D(q) (5.17): the rods' inertias turn with ω₁ = q̇₁ and ω₂ = q̇₁ + q̇₂.
+    pub fn d(q1: f64, q2: f64) -> Matrix2<f64> {
+        let rotation = Matrix2::new(I1 + I2, I2, I2, I2);
+        MASSES.iter().fold(rotation, |d, &(m, a, b)| {
+            let jv = point(a, b, q1, q2);
+            d + jv.transpose() * jv * m
+        })
+    }
+
+    /// φ = ∂P/∂q with P = Σ m g y_c (5.21).
+    pub fn phi(q1: f64, q2: f64) -> Vector2<f64> {
+        MASSES.iter().map(|&(m, a, b)| point(a, b, q1, q2).row(1).transpose() * m * G).sum()
+    }
+
+    /// (5.33): C = [[h q̇₂, h (q̇₁ + q̇₂)], [−h q̇₁, 0]], h = −(m₂ l₁ l_c2 + m l₁ l₂) sin q₂.
     pub fn c(q2: f64, qd: &Vector2<f64>) -> Matrix2<f64> {
-        let h = -(M2 * L1 * LC2 + M * L1 * L2) * q2.sin();
+        let h = -(M2 * L1 * LC2 + PAYLOAD * L1 * L2) * q2.sin();
         Matrix2::new(h * qd[1], h * (qd[0] + qd[1]), -h * qd[0], 0.0)
     }
 
-    /// (5.34) with erratum 2.
-    pub fn phi(q1: f64, q2: f64) -> Vector2<f64> {
-        let phi2 = (M2 * LC2 + M * L2) * G * (q1 + q2).cos();
-        Vector2::new((M1 * LC1 + M2 * L1 + M * L1) * G * q1.cos() + phi2, phi2)
-    }
-
-    /// The tip's x, y: J = ∂(l₁c₁ + l₂c₁₂, l₁s₁ + l₂s₁₂)/∂q.
-    pub fn j(q1: f64, q2: f64) -> Matrix2<f64> {
-        let (s1, c1, s12, c12) = (q1.sin(), q1.cos(), (q1 + q2).sin(), (q1 + q2).cos());
-        Matrix2::new(-L1 * s1 - L2 * s12, -L2 * s12, L1 * c1 + L2 * c12, L2 * c12)
-    }
-
-    /// J̇ = d/dt J.
-    pub fn j_dot(q1: f64, q2: f64, qd: &Vector2<f64>) -> Matrix2<f64> {
-        let (s1, c1, s12, c12) = (q1.sin(), q1.cos(), (q1 + q2).sin(), (q1 + q2).cos());
-        let w12 = qd[0] + qd[1];
-        Matrix2::new(
-            -L1 * c1 * qd[0] - L2 * c12 * w12,
-            -L2 * c12 * w12,
-            -L1 * s1 * qd[0] - L2 * s12 * w12,
-            -L2 * s12 * w12,
-        )
-    }
-
-    /// J⁻¹ = [[l₂c₁₂, l₂s₁₂], [−l₁c₁ − l₂c₁₂, −l₁s₁ − l₂s₁₂]] / (l₁ l₂ sin q₂).
+    /// J⁻¹ of the tip, [[l₂c₁₂, l₂s₁₂], [−l₁c₁ − l₂c₁₂, −l₁s₁ − l₂s₁₂]] / (l₁ l₂ sin q₂).
     pub fn j_inv(q1: f64, q2: f64) -> Matrix2<f64> {
         let (s1, c1, s12, c12) = (q1.sin(), q1.cos(), (q1 + q2).sin(), (q1 + q2).cos());
         Matrix2::new(L2 * c12, L2 * s12, -L1 * c1 - L2 * c12, -L1 * s1 - L2 * s12) / (L1 * L2 * q2.sin())
@@ -157,6 +152,7 @@ fn to_dmatrix<R: nalgebra::Dim, C: nalgebra::Dim, S: nalgebra::RawStorage<f64, R
 
 #[test]
 fn rr_arm_cartesian_dynamics_in_closed_form() {
+    use lagrange::robots::rr_payload::{L1, L2};
     use rr_closed_form::*;
     let model = lagrange::robots::builtin("rr_payload").unwrap().model;
     let mut data = Data::new(&model);
@@ -165,8 +161,9 @@ fn rr_arm_cartesian_dynamics_in_closed_form() {
     for [q1, q2, qd1, qd2] in [[0.3, -1.1, 0.7, -0.4], [-2.0, 2.5, -1.5, 2.0], [1.4, 0.6, 3.0, 1.0]] {
         let (q, qd) = (DVector::from_vec(vec![q1, q2]), Vector2::new(qd1, qd2));
         let os = operational_space(&model, &mut data, &q, &DVector::from_column_slice(qd.as_slice()), &task).unwrap();
-        let (jac, jd, ji) = (j(q1, q2), j_dot(q1, q2, &qd), j_inv(q1, q2));
-        let d_x = ji.transpose() * d(q2) * ji;
+        let (jac, jd, ji) = (point(L1, L2, q1, q2), point_dot(L1, L2, q1, q2, &qd), j_inv(q1, q2));
+        assert!((jac * ji - Matrix2::identity()).amax() < 1e-14, "J⁻¹ by hand");
+        let d_x = ji.transpose() * d(q1, q2) * ji;
         // Erratum 4: C_X = J⁻ᵀ C J⁻¹ − D_X J̇ J⁻¹.
         let c_x = ji.transpose() * c(q2, &qd) * ji - d_x * jd * ji;
         let phi_x = ji.transpose() * phi(q1, q2);

@@ -287,7 +287,9 @@ pub fn operational_space<'a>(
         os.jacobian_dot.row_mut(k).copy_from(&data.jacobian_dot.row(row));
     }
     os.condition_number = condition_number(os);
-    if !(os.condition_number <= task.max_condition) {
+    // A NaN condition number (a NaN in q) is refused too.
+    let accepted = os.condition_number <= task.max_condition;
+    if !accepted {
         return Err(OperationalSpaceError::Singular {
             condition: os.condition_number,
             max_condition: task.max_condition,
