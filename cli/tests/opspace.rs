@@ -131,6 +131,21 @@ fn the_rr_arm_planar_task_by_default_frame() {
     assert_eq!(matrix(&r["jacobian"]).shape(), (2, 2));
     assert!(max_rel_error(&r["lambda"], &r["d_x"]) < 1e-12);
     assert!(max_rel_error(&r["p"], &r["phi_x"]) < 1e-12);
+    // The README's worked example, to the digits it prints.
+    for (key, shown, tolerance) in [
+        ("condition_number", json!(3.984), 5e-4),
+        ("lambda", json!([[4.157, -1.961], [-1.961, 4.781]]), 5e-4),
+        ("mu", json!([0.2542, -0.5149]), 5e-5),
+        ("p", json!([-25.64, 55.83]), 5e-3),
+        ("c_x", json!([[0.4237, 0.5164], [-0.1131, -1.022]]), 5e-4),
+    ] {
+        let error = numbers(&r[key]).iter().zip(numbers(&shown)).fold(0.0_f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(error <= tolerance, "{key}: {} against the README's {shown}", r[key]);
+    }
+    // p holds the arm: Jᵀ p = φ.
+    let gravity = vector(&eval("builtin:rr_payload", &states, &[])["results"][0]["gravity"]);
+    let held = matrix(&r["jacobian"]).transpose() * vector(&r["p"]);
+    assert!((held - &gravity).amax() < 1e-12 * gravity.amax());
     let (_, position, _) = opspace(
         "builtin:puma560",
         &json!({"states": [{"q": [0.1, 0.7, -2.9, 0.2, 0.8, 0.3]}]}),

@@ -16,6 +16,7 @@
 //! | φ(q), C q̇ + φ | [`gravity_vector`], [`bias`] |
 //! | q̈ with loops closed and joints coupled, λ | [`constrained_aba`] ([`constraint`]) |
 //! | c_ijk, C(q, q̇) | [`christoffel_symbols`], [`coriolis_matrix`] |
+//! | J̇; Λ, μ, p and D_X, C_X, φ_X of a task (5.3) | [`frame_jacobian_time_variation`]; [`operational_space`] |
 //! | K, P | [`kinetic_energy`], [`potential_energy`] |
 //! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
 //!

@@ -185,6 +185,7 @@ fn rr_arm_cartesian_dynamics_in_closed_form() {
         let printed = ji.transpose() * c(q2, &qd) * ji - ji * jd * ji;
         let x_dot = jac * qd;
         let off = ((printed - c_x) * x_dot).amax() / (c_x * x_dot).amax();
+        println!("the printed C_X misses C_X Ẋ by {off:.2} of it");
         assert!(off > 0.1, "the printed C_X is off by only {off:.2e} of C_X Ẋ");
     }
     println!("RR arm against the closed forms: {worst:.2e}");
