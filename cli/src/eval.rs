@@ -177,7 +177,7 @@ pub fn run(
     let model = &friction.apply(loaded.model());
     let urdf_dynamics = urdf_dynamics && !friction.no_friction;
     let path = states_path.display().to_string();
-    let file = read_states_file(states_path)?;
+    let file = read_states_file(states_path, "eval", "`q`, `qd`, `qdd`, `tau`")?;
     let reduction = Reduction::new(model);
     let order = Order::new(model, joint_order(model, reduction.as_ref(), file.joint_names.as_deref(), &path)?);
     let mut data = Data::new(model);
@@ -238,20 +238,22 @@ fn warn_open(model: &Model, data: &mut Data, q: &DVector<f64>, path: &str, index
     }
 }
 
-/// Names the fields of the states file that `eval` does not read.
-fn warn_ignored(file: &StatesFile, path: &str) {
+/// Names the fields of the states file that `command` does not read (`state_fields`
+/// being those of a state it reads).
+fn warn_ignored(file: &StatesFile, path: &str, command: &str, state_fields: &str) {
     for key in file.other.keys() {
-        eprintln!("warning: {path}: ignoring field `{key}` (eval reads `joint_names` and `states`)");
+        eprintln!("warning: {path}: ignoring field `{key}` ({command} reads `joint_names` and `states`)");
     }
     let state_keys: BTreeSet<&String> = file.states.iter().flat_map(|s| s.other.keys()).collect();
     for key in state_keys {
-        eprintln!("warning: {path}: ignoring field `{key}` of the states (eval reads `q`, `qd`, `qdd`, `tau`)");
+        eprintln!("warning: {path}: ignoring field `{key}` of the states ({command} reads {state_fields})");
     }
 }
 
 /// The states file at `states_path` (`-` is standard input), parsed; warns about the
-/// fields it ignores.
-pub(crate) fn read_states_file(states_path: &Path) -> Result<StatesFile, EvalError> {
+/// fields that neither the file's layout nor a state's (`q`, `qd`, `qdd`, `tau`) has,
+/// naming what `command` reads of a state (`state_fields`).
+pub(crate) fn read_states_file(states_path: &Path, command: &str, state_fields: &str) -> Result<StatesFile, EvalError> {
     let path = states_path.display().to_string();
     let text = read_states(states_path).map_err(|source| EvalError::Read { path: path.clone(), source })?;
     let file: StatesFile = serde_json::from_str(&text).map_err(|e| EvalError::Json {
@@ -260,7 +262,7 @@ pub(crate) fn read_states_file(states_path: &Path) -> Result<StatesFile, EvalErr
         column: e.column(),
         message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
     })?;
-    warn_ignored(&file, &path);
+    warn_ignored(&file, &path, command, state_fields);
     Ok(file)
 }
 

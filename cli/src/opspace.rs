@@ -170,9 +170,11 @@ pub fn run(model_path: &Path, args: &OpspaceArgs, load: &LoadArgs) -> Result<(),
         return Err(OpspaceError::TooManyRows { model, rows, dof });
     }
     let path = args.states.display().to_string();
-    let file = eval::read_states_file(&args.states)?;
-    if file.states.iter().any(|s| s.qdd.is_some() || s.tau.is_some()) {
-        eprintln!("warning: {path}: opspace reads `q` and `qd`; ignoring `qdd` and `tau`");
+    let file = eval::read_states_file(&args.states, "opspace", "`q`, `qd`")?;
+    let unread =
+        [("qdd", file.states.iter().any(|s| s.qdd.is_some())), ("tau", file.states.iter().any(|s| s.tau.is_some()))];
+    for (key, _) in unread.iter().filter(|(_, present)| *present) {
+        eprintln!("warning: {path}: ignoring field `{key}` of the states (opspace reads `q`, `qd`)");
     }
     let order = eval::Order::new(model, eval::joint_order(model, None, file.joint_names.as_deref(), &path)?);
     let mut data = Data::new(model);

@@ -176,6 +176,11 @@ fn mistakes_are_clear_errors() {
             assert!(stderr.contains(e), "{model} {args:?}: `{e}` not in\n{stderr}");
         }
     }
+    // eval's states files work, what opspace does not read named.
+    let eval_file = json!({"states": [{"q": [0.4, 0.5], "qdd": [1.0, 2.0], "speed": 3}]});
+    let (ok, _, stderr) = opspace("builtin:rr_payload", &eval_file, &["--rows", "0,1"]);
+    assert!(ok && stderr.contains("ignoring field `qdd` of the states (opspace reads `q`, `qd`)"), "{stderr}");
+    assert!(stderr.contains("ignoring field `speed` of the states"), "{stderr}");
     // The bound is the user's: nearly stretched, accepted at 1e8, refused at 1e4.
     let nearly = at(&[0.4, 1e-6]);
     assert!(opspace("builtin:rr_payload", &nearly, &["--rows", "0,1"]).0);
