@@ -15,8 +15,8 @@ use crate::model::Model;
 
 /// J̇(q, q̇) of frame `frame`, rows as in [`crate::frame_jacobian`] with
 /// [`crate::Expressed::World`] (linear velocity of the frame's origin over angular
-/// velocity, world axes) [m/s per s, rad/s per s per unit q̇], written to
-/// `data.jacobian_dot`. Runs [`forward_kinematics_motion`] for `q`, `qd`.
+/// velocity, world axes; J̇ q̇ is in [m/s², rad/s²]), written to `data.jacobian_dot`.
+/// Runs [`forward_kinematics_motion`] for `q`, `qd`.
 pub fn frame_jacobian_time_variation<'a>(
     model: &Model,
     data: &'a mut Data,
