@@ -192,7 +192,7 @@ fn rr_arm_cartesian_dynamics_in_closed_form() {
 }
 
 /// F → τ = Jᵀ F → q̈ = aba(τ) → Ẍ = J q̈ + J̇ q̇ satisfies Λ Ẍ + μ + p = F (and, for a
-/// square J, D_X Ẍ + C_X Ẋ + φ_X = F). Returns the largest residual relative to the
+/// square J, D_X Ẍ + C_X Ẋ + φ_X = F); the condition number is the SVD's. Returns the largest residual relative to the
 /// largest term.
 fn balance(model: &Model, q: &DVector<f64>, qd: &DVector<f64>, task: &Task, seed: u64) -> f64 {
     let mut data = Data::new(model);
@@ -200,6 +200,10 @@ fn balance(model: &Model, q: &DVector<f64>, qd: &DVector<f64>, task: &Task, seed
         .unwrap_or_else(|e| panic!("{} {:?}: {e}", model.name(), task.rows()))
         .clone();
     let m = os.rows();
+    // The condition number is that of nalgebra's SVD of J.
+    let sigma = to_dmatrix(&os.jacobian()).singular_values();
+    let condition = sigma.max() / sigma.min();
+    assert!((os.condition_number() - condition).abs() < 1e-9 * condition, "κ {} ≠ {condition}", os.condition_number());
     let f = random_vector(&mut rng(seed), m, 50.0);
     let tau = os.jacobian().transpose() * &f;
     let qdd = aba(model, &mut data, q, qd, &tau).clone();

@@ -380,6 +380,7 @@ fn condition_number(os: &mut OperationalSpace) -> f64 {
         }
         // v = (row k from column k on) − α e_k, reflecting that row onto α e_k.
         let alpha = if w[(k, k)] > 0.0 { -norm } else { norm };
+        v.fill(0.0);
         for c in k..n {
             v[c] = w[(k, c)];
         }
