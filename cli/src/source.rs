@@ -29,9 +29,10 @@ pub struct LoadArgs {
     /// not for `builtin:` robots.
     #[arg(long, value_name = "FILE")]
     pub srdf: Option<PathBuf>,
-    /// How URDF `<mimic>` joints move: `coupled` (the default), each following its
-    /// leader as q = multiplier · q_leader + offset, or `independent`, each a free
-    /// coordinate of its own (as Pinocchio's buildModel reads them).
+    /// How URDF `<mimic>` joints move: `coupled`, each following its leader as
+    /// q = multiplier · q_leader + offset, or `independent`, each a free coordinate of
+    /// its own (as Pinocchio's buildModel reads them). The default is `coupled`, but
+    /// `independent` for `eval` and `opspace`, whose contract is Pinocchio's.
     #[arg(long, value_enum, value_name = "MODE")]
     pub mimic: Option<Mimic>,
     /// Gravitational acceleration X,Y,Z [m/s², in the file's world frame] instead of
