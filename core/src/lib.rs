@@ -18,6 +18,7 @@
 //! | c_ijk, C(q, q̇) | [`christoffel_symbols`], [`coriolis_matrix`] |
 //! | K, P | [`kinetic_energy`], [`potential_energy`] |
 //! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
+//! | τ = Y(q, q̇, q̈) Θ, base parameters, least squares (5.40)–(5.43) | [`identification`] |
 //!
 //! [`textbook`] is the chapter's Euler–Lagrange path, an independent reference;
 //! [`inertia`] holds the rigid-body inertia formulas of section 5.1.
@@ -52,6 +53,7 @@ pub mod constraint;
 pub mod contact;
 mod data;
 pub mod dh;
+pub mod identification;
 pub mod inertia;
 mod model;
 pub mod robots;
