@@ -17,10 +17,12 @@ use super::sampling::sample_states;
 use crate::data::Data;
 use crate::model::Model;
 
-/// Relative rank tolerance: a unit column whose part orthogonal to the kept columns is
-/// shorter than this is a combination of them. Exact dependencies leave ~1e-15; the
-/// weakest independent column of the built-in robots and the Panda leaves more than 1e-5
-/// (see the tests).
+/// Relative rank tolerance: a column whose part orthogonal to the kept columns is
+/// shorter than this times its own length, or than this times the longest column, is a
+/// combination of them (the second test catches columns that are round-off, such as a
+/// parameter whose effect cancels to 1e-16 at every state). Exact dependencies leave
+/// ~1e-15; over fresh random states the kept columns of the built-in robots, scaled to
+/// unit length, have a smallest singular value above 0.15 (see the tests).
 pub const RANK_TOLERANCE: f64 = 1e-9;
 
 /// The base parameters of a list of standard parameters.
@@ -146,6 +148,7 @@ fn signed(c: f64) -> String {
 fn pivot(w: &DMatrix<f64>) -> (Vec<usize>, Vec<usize>) {
     let mut basis: Vec<DVector<f64>> = Vec::new();
     let (mut kept, mut deferred) = (Vec::new(), Vec::new());
+    let longest = w.column_iter().map(|c| c.norm()).fold(0.0, f64::max);
     for j in 0..w.ncols() {
         let norm = w.column(j).norm();
         if norm == 0.0 || !norm.is_finite() {
@@ -160,7 +163,7 @@ fn pivot(w: &DMatrix<f64>) -> (Vec<usize>, Vec<usize>) {
             }
         }
         let left = v.norm();
-        if left > RANK_TOLERANCE {
+        if left > RANK_TOLERANCE && left * norm > RANK_TOLERANCE * longest {
             basis.push(v / left);
             kept.push(j);
         } else {
