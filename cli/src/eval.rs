@@ -177,14 +177,7 @@ pub fn run(
     let model = &friction.apply(loaded.model());
     let urdf_dynamics = urdf_dynamics && !friction.no_friction;
     let path = states_path.display().to_string();
-    let text = read_states(states_path).map_err(|source| EvalError::Read { path: path.clone(), source })?;
-    let file: StatesFile = serde_json::from_str(&text).map_err(|e| EvalError::Json {
-        path: path.clone(),
-        line: e.line(),
-        column: e.column(),
-        message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
-    })?;
-    warn_ignored(&file, &path);
+    let file = parse_states(states_path)?;
     let reduction = Reduction::new(model);
     let order = Order::new(model, joint_order(model, reduction.as_ref(), file.joint_names.as_deref(), &path)?);
     let mut data = Data::new(model);
@@ -233,6 +226,28 @@ pub fn run(
     Ok(())
 }
 
+/// The states of the file at `path` in `model`'s coordinates (q, q̇, q̈; missing
+/// vectors zero) and the joints in the file's order (`joint_names`, else the model's):
+/// the states file of `eval`, for a model without couplings (`regressor` reads it).
+pub(crate) fn read_model_states(
+    model: &Model,
+    path: &Path,
+) -> Result<(Vec<usize>, Vec<(DVector<f64>, DVector<f64>, DVector<f64>)>), EvalError> {
+    let name = path.display().to_string();
+    let file = parse_states(path)?;
+    let order = Order::new(model, joint_order(model, None, file.joint_names.as_deref(), &name)?);
+    let mut states = Vec::with_capacity(file.states.len());
+    for (index, state) in file.states.iter().enumerate() {
+        let vector = |field: &'static str, values: &Option<Vec<f64>>| {
+            to_model_order(values, &order.v, DVector::zeros(model.nv()), &name, index, field)
+        };
+        let q = to_model_order(&state.q, &order.q, lagrange::configuration::neutral(model), &name, index, "q")?;
+        check_quaternions(model, &order, &q, &name, index)?;
+        states.push((q, vector("qd", &state.qd)?, vector("qdd", &state.qdd)?));
+    }
+    Ok((order.v, states))
+}
+
 /// Warns when state `index`'s configuration leaves a loop closure open (its
 /// `constrained_aba` is then that of an open configuration).
 fn warn_open(model: &Model, data: &mut Data, q: &DVector<f64>, path: &str, index: usize) {
@@ -256,6 +271,20 @@ fn warn_ignored(file: &StatesFile, path: &str) {
     for key in state_keys {
         eprintln!("warning: {path}: ignoring field `{key}` of the states (eval reads `q`, `qd`, `qdd`, `tau`)");
     }
+}
+
+/// The states file at `path` (`-`: standard input), its unread fields named on stderr.
+fn parse_states(path: &Path) -> Result<StatesFile, EvalError> {
+    let name = path.display().to_string();
+    let text = read_states(path).map_err(|source| EvalError::Read { path: name.clone(), source })?;
+    let file: StatesFile = serde_json::from_str(&text).map_err(|e| EvalError::Json {
+        path: name.clone(),
+        line: e.line(),
+        column: e.column(),
+        message: e.to_string().split(" at line").next().unwrap_or_default().to_string(),
+    })?;
+    warn_ignored(&file, &name);
+    Ok(file)
 }
 
 fn read_states(path: &Path) -> std::io::Result<String> {

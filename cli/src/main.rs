@@ -8,10 +8,16 @@ mod compare_scene;
 mod convert;
 mod eval;
 mod eval_reduction;
+mod excite;
 mod font;
 mod friction_args;
+mod identify;
+mod identify_log;
+mod identify_plot;
 mod inspect;
+mod parameter_args;
 mod plot;
+mod regressor;
 mod scene;
 mod simulate;
 mod source;
@@ -124,6 +130,47 @@ enum Command {
         #[command(flatten)]
         load: source::LoadArgs,
     },
+    /// Print the regressor Y(q, q̇, q̈) of τ = Y Θ (5.40) at given states as JSON, with the
+    /// standard parameters Θ (ten per body, body frame, about its origin; armature and
+    /// friction per joint), the base parameters β (the combinations the torques
+    /// determine) and the model's values of both.
+    Regressor {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        /// JSON file of `eval`: `{"joint_names": [...optional...], "states": [{"q": [], "qd": [], "qdd": []}]}`; `-` reads standard input.
+        #[arg(long)]
+        states: PathBuf,
+        /// Pretty-print the JSON.
+        #[arg(long)]
+        pretty: bool,
+        #[command(flatten)]
+        parameters: parameter_args::ParameterArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
+    /// Write an exciting trajectory for identification as CSV: a Fourier series within
+    /// the joint limits, optimised for the condition number of the base regressor,
+    /// with the model's torques along it.
+    Excite {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: excite::ExciteArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
+    /// Identify the base parameters from a log of q (q̇, q̈) and τ by weighted least
+    /// squares (5.43): estimates with standard deviations, condition number, fit
+    /// residual, physical consistency, validation error; optionally a plot and the
+    /// identified model as robot.toml.
+    Identify {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: identify::IdentifyArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
 }
 
 /// `compare-rapier`: the scene of `--scene`, or the model comparison of MODEL (clap
@@ -161,6 +208,11 @@ fn main() -> ExitCode {
             Ok(false) => return ExitCode::FAILURE,
             Err(error) => Err(error.to_string()),
         },
+        Command::Regressor { model, states, pretty, parameters, load } => {
+            regressor::run(&model, &states, pretty, &parameters, &load).map_err(|e| e.to_string())
+        }
+        Command::Excite { model, args, load } => excite::run(&model, &args, &load).map_err(|e| e.to_string()),
+        Command::Identify { model, args, load } => identify::run(&model, &args, &load).map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

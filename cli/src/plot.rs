@@ -90,7 +90,7 @@ fn columns(rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
 }
 
 /// A y range covering every value with a margin (never empty).
-fn range(series: &[Vec<f64>]) -> (f64, f64) {
+pub(crate) fn range(series: &[Vec<f64>]) -> (f64, f64) {
     let (lo, hi) = series
         .iter()
         .flatten()

@@ -66,7 +66,7 @@ pub struct SimulateArgs {
     /// Keep joint limits for reference but do not enforce them as stops.
     #[arg(long)]
     pub no_limits: bool,
-    /// Write the trajectory here (time, q, qd, tau, currents, energy per step).
+    /// Write the trajectory here (time, q, qd, tau, qdd, currents, energy per step).
     #[arg(long)]
     pub csv: Option<PathBuf>,
     /// Draw joint positions, velocities, currents or torques, and energy here.

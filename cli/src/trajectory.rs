@@ -34,8 +34,11 @@ pub struct Trajectory {
     pub q: Vec<Vec<f64>>,
     /// [rad/s or m/s]
     pub qd: Vec<Vec<f64>>,
-    /// [N m or N] actuator torques.
+    /// [N m or N] actuator torques, joint side (after the gearbox and saturation,
+    /// before friction: τ = rnea(q, q̇, q̈) + friction(q̇) when no joint sticks).
     pub tau: Vec<Vec<f64>>,
+    /// [rad/s² or m/s²] the accelerations the simulator computes at the sample's state.
+    pub qdd: Vec<Vec<f64>>,
     /// \[A\] motor currents.
     pub current: Vec<Vec<f64>>,
     /// \[J\] kinetic + potential energy.
@@ -78,6 +81,7 @@ impl Trajectory {
         self.q.push(state.q.iter().copied().collect());
         self.qd.push(state.qd.iter().copied().collect());
         self.tau.push(sim.applied_torque().iter().copied().collect());
+        self.qdd.push(sim.acceleration().iter().copied().collect());
         self.current.push(sim.motor_current().iter().copied().collect());
         let multipliers = sim.constraint_multipliers();
         let couplings = self.followers.len();
@@ -88,8 +92,8 @@ impl Trajectory {
         }
     }
 
-    /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:` (and
-    /// `current:`) per velocity coordinate, `coupling:` per coupled follower (its
+    /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:`, `qdd:`
+    /// (and `current:`) per velocity coordinate, `coupling:` per coupled follower (its
     /// holding force [N m or N]), then `energy` (and `contacts`, the number of contact
     /// points, and `penetration` \[m\], the deepest, in a world; and `loop_residual`
     /// [m or rad], the largest closure error, for a model with loops).
@@ -98,7 +102,7 @@ impl Trajectory {
         for j in &self.q_names {
             out.push_str(&format!(",q:{j}"));
         }
-        for prefix in ["qd", "tau"].iter().chain(if self.has_motors { &["current"][..] } else { &[] }) {
+        for prefix in ["qd", "tau", "qdd"].iter().chain(if self.has_motors { &["current"][..] } else { &[] }) {
             for j in &self.v_names {
                 out.push_str(&format!(",{prefix}:{j}"));
             }
@@ -110,7 +114,7 @@ impl Trajectory {
         out.push_str(if self.loop_residual.is_some() { ",loop_residual\n" } else { "\n" });
         for s in 0..self.time.len() {
             out.push_str(&format!("{}", self.time[s]));
-            let mut groups = vec![&self.q[s], &self.qd[s], &self.tau[s]];
+            let mut groups = vec![&self.q[s], &self.qd[s], &self.tau[s], &self.qdd[s]];
             if self.has_motors {
                 groups.push(&self.current[s]);
             }
