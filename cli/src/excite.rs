@@ -38,8 +38,8 @@ pub struct ExciteArgs {
     /// with the model's own joint-side torques (rnea + friction), an identification log.
     #[arg(long, short, value_name = "FILE.csv")]
     pub output: Option<PathBuf>,
-    /// Also write `time,torque:J…` (the model's torques) here, a command file for
-    /// `lagrange simulate --command FILE.csv`.
+    /// Also write `time,position:J…` here: the trajectory as position targets for
+    /// `lagrange simulate --command FILE.csv` (start it with the `--initial` printed).
     #[arg(long, value_name = "FILE.csv")]
     pub commands: Option<PathBuf>,
     #[command(flatten)]
@@ -102,7 +102,7 @@ pub fn run(model_path: &Path, args: &ExciteArgs, load: &LoadArgs) -> Result<(), 
         }
     }
     for j in &names {
-        let _ = write!(commands, ",torque:{j}");
+        let _ = write!(commands, ",position:{j}");
     }
     log.push('\n');
     commands.push('\n');
@@ -120,7 +120,7 @@ pub fn run(model_path: &Path, args: &ExciteArgs, load: &LoadArgs) -> Result<(), 
         for v in q.iter().chain(&qd).chain(&qdd).chain(&tau) {
             let _ = write!(log, ",{v}");
         }
-        for v in &tau {
+        for v in &q {
             let _ = write!(commands, ",{v}");
         }
         log.push('\n');
@@ -156,7 +156,9 @@ pub fn run(model_path: &Path, args: &ExciteArgs, load: &LoadArgs) -> Result<(), 
     }
     if let Some(path) = &args.commands {
         write(path, &commands)?;
-        eprintln!("wrote {}", path.display());
+        let (q0, _, _) = t.sample(0.0);
+        let q0: Vec<String> = q0.iter().map(|v| v.to_string()).collect();
+        eprintln!("wrote {}; simulate it with --command {} --initial q={}", path.display(), path.display(), q0.join(","));
     }
     Ok(())
 }

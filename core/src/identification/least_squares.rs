@@ -66,7 +66,7 @@ pub fn weighted_least_squares(y: &DMatrix<f64>, tau: &DVector<f64>, nv: usize) -
     let samples = rows / nv;
     let dof_per_joint = unknowns as f64 / nv as f64;
     let scale = (0..nv).map(|j| rms(tau, j, nv)).fold(0.0, f64::max);
-    let floor = 1e-12 * scale + f64::MIN_POSITIVE;
+    let floor = 1e-15 * scale + f64::MIN_POSITIVE;
     let joint_sigma = DVector::from_iterator(
         nv,
         (0..nv).map(|j| {
