@@ -226,13 +226,13 @@ pub fn run(
     Ok(())
 }
 
+/// States (q, q̇, q̈) in a model's coordinates.
+pub(crate) type States = Vec<(DVector<f64>, DVector<f64>, DVector<f64>)>;
+
 /// The states of the file at `path` in `model`'s coordinates (q, q̇, q̈; missing
 /// vectors zero) and the joints in the file's order (`joint_names`, else the model's):
 /// the states file of `eval`, for a model without couplings (`regressor` reads it).
-pub(crate) fn read_model_states(
-    model: &Model,
-    path: &Path,
-) -> Result<(Vec<usize>, Vec<(DVector<f64>, DVector<f64>, DVector<f64>)>), EvalError> {
+pub(crate) fn read_model_states(model: &Model, path: &Path) -> Result<(Vec<usize>, States), EvalError> {
     let name = path.display().to_string();
     let file = parse_states(path)?;
     let order = Order::new(model, joint_order(model, None, file.joint_names.as_deref(), &name)?);

@@ -77,7 +77,10 @@ pub fn run(model_path: &Path, args: &ExciteArgs, load: &LoadArgs) -> Result<(), 
         ));
     }
     if !(args.range_fraction > 0.0 && args.range_fraction <= 1.0) {
-        return Err(ExciteError::Option(format!("--range-fraction {}: expected a number in (0, 1]", args.range_fraction)));
+        return Err(ExciteError::Option(format!(
+            "--range-fraction {}: expected a number in (0, 1]",
+            args.range_fraction
+        )));
     }
     let loaded = source::load(model_path, load)?;
     for warning in loaded.warnings() {
@@ -158,7 +161,12 @@ pub fn run(model_path: &Path, args: &ExciteArgs, load: &LoadArgs) -> Result<(), 
         write(path, &commands)?;
         let (q0, _, _) = t.sample(0.0);
         let q0: Vec<String> = q0.iter().map(|v| v.to_string()).collect();
-        eprintln!("wrote {}; simulate it with --command {} --initial q={}", path.display(), path.display(), q0.join(","));
+        eprintln!(
+            "wrote {}; simulate it with --command {} --initial q={}",
+            path.display(),
+            path.display(),
+            q0.join(",")
+        );
     }
     Ok(())
 }

@@ -135,7 +135,8 @@ pub fn run(model_path: &Path, args: &IdentifyArgs, load: &LoadArgs) -> Result<()
         .map_err(|source| IdentifyError::LeastSquares { log: args.log.clone(), source })?;
     let nominal = parameters.values(model);
     let standard = nearest_standard(&base, &nominal, &estimate.values);
-    let problems: Vec<String> = inconsistencies(&parameters, &nominal, &standard).iter().map(ToString::to_string).collect();
+    let problems: Vec<String> =
+        inconsistencies(&parameters, &nominal, &standard).iter().map(ToString::to_string).collect();
     let validation = match &args.validate {
         Some(path) => {
             let log = identify_log::read(model, path, args.cutoff)?;
@@ -189,7 +190,13 @@ pub fn run(model_path: &Path, args: &IdentifyArgs, load: &LoadArgs) -> Result<()
 
 /// The base regressor and torques of `log`, leaving out (with Coulomb parameters)
 /// samples where a joint moves slower than `min_speed`.
-pub fn stack(model: &lagrange::Model, parameters: &StandardParameters, base: &BaseParameters, log: &Log, min_speed: f64) -> Stack {
+pub fn stack(
+    model: &lagrange::Model,
+    parameters: &StandardParameters,
+    base: &BaseParameters,
+    log: &Log,
+    min_speed: f64,
+) -> Stack {
     let nv = model.nv();
     let coulomb = parameters.has_actuators();
     let used: Vec<&identify_log::Sample> =
@@ -229,7 +236,9 @@ fn print_table(output: &Output, estimate: &Estimate, validate: Option<&Path>) {
             "physically consistent: yes (the standard parameters nearest the model's that give these base parameters have positive masses, valid inertias about the centres of mass, non-negative armatures and viscous friction)"
         );
     } else {
-        println!("physically consistent: no; the standard parameters nearest the model's that give these base parameters have:");
+        println!(
+            "physically consistent: no; the standard parameters nearest the model's that give these base parameters have:"
+        );
         for problem in &output.inconsistencies {
             println!("  {problem}");
         }

@@ -97,22 +97,32 @@ pub fn read(model: &Model, path: &Path, cutoff: f64) -> Result<Log, LogError> {
         let present = columns[p].iter().filter(|c| c.is_some()).count();
         if present != 0 && present != names.len() {
             let k = columns[p].iter().position(Option::is_none).unwrap_or(0);
-            return Err(error(1, format!("no column `{}:{}`: give `{}:` for every joint or for none", PREFIXES[p], names[k], PREFIXES[p])));
+            return Err(error(
+                1,
+                format!(
+                    "no column `{}:{}`: give `{}:` for every joint or for none",
+                    PREFIXES[p], names[k], PREFIXES[p]
+                ),
+            ));
         }
     }
     let mut rows: Vec<(f64, Vec<f64>)> = Vec::new();
     for (index, line) in lines {
         let cells: Vec<&str> = line.split(',').map(str::trim).collect();
         if cells.len() != header.len() {
-            return Err(error(index + 1, format!("{} cells, expected {} (one per header column)", cells.len(), header.len())));
+            return Err(error(
+                index + 1,
+                format!("{} cells, expected {} (one per header column)", cells.len(), header.len()),
+            ));
         }
         let numbers: Vec<f64> = cells
             .iter()
             .zip(&header)
             .map(|(cell, name)| {
-                cell.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| {
-                    error(index + 1, format!("column `{name}`: `{cell}` is not a finite number"))
-                })
+                cell.parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| error(index + 1, format!("column `{name}`: `{cell}` is not a finite number")))
             })
             .collect::<Result<_, _>>()?;
         if let Some((last, _)) = rows.last()
@@ -122,10 +132,18 @@ pub fn read(model: &Model, path: &Path, cutoff: f64) -> Result<Log, LogError> {
         }
         rows.push((numbers[0], numbers));
     }
-    let column = |p: usize, row: &[f64]| DVector::from_iterator(names.len(), columns[p].iter().map(|c| c.map_or(0.0, |c| row[c])));
+    let column = |p: usize, row: &[f64]| {
+        DVector::from_iterator(names.len(), columns[p].iter().map(|c| c.map_or(0.0, |c| row[c])))
+    };
     let mut samples: Vec<Sample> = rows
         .iter()
-        .map(|(time, row)| Sample { time: *time, q: column(0, row), qd: column(1, row), qdd: column(2, row), tau: column(3, row) })
+        .map(|(time, row)| Sample {
+            time: *time,
+            q: column(0, row),
+            qd: column(1, row),
+            qdd: column(2, row),
+            tau: column(3, row),
+        })
         .collect();
     let differentiated = columns[1][0].is_none() || columns[2][0].is_none();
     if differentiated {

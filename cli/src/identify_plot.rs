@@ -26,7 +26,9 @@ pub fn draw(
     let n = joints.len();
     let root = BitMapBackend::new(path, (700 * logs.len() as u32, 260 * n as u32 + 40)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let root = root.titled(&format!("{name}: logged and predicted joint torques"), ("sans-serif", 24)).map_err(|e| fail(&e))?;
+    let root = root
+        .titled(&format!("{name}: logged and predicted joint torques"), ("sans-serif", 24))
+        .map_err(|e| fail(&e))?;
     let areas = root.split_evenly((n, logs.len()));
     for (j, joint) in joints.iter().enumerate() {
         for (c, (label, (time, logged, predicted))) in logs.iter().enumerate() {
@@ -46,7 +48,10 @@ pub fn draw(
                 [(&logged, BLUE.to_rgba(), 3, "logged"), (&predicted, RED.mix(0.9), 1, "predicted")]
             {
                 chart
-                    .draw_series(LineSeries::new(time.iter().copied().zip(values.iter().copied()), color.stroke_width(width)))
+                    .draw_series(LineSeries::new(
+                        time.iter().copied().zip(values.iter().copied()),
+                        color.stroke_width(width),
+                    ))
                     .map_err(|e| fail(&e))?
                     .label(legend)
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));

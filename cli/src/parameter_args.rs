@@ -22,9 +22,7 @@ pub struct ParameterArgs {
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
     /// A spherical or floating joint.
-    #[error(
-        "robot `{name}`: identification takes joints with one degree of freedom; `{joint}` is a {kind} joint"
-    )]
+    #[error("robot `{name}`: identification takes joints with one degree of freedom; `{joint}` is a {kind} joint")]
     NotScalar {
         /// The robot.
         name: String,

@@ -86,7 +86,8 @@ fn regressor_times_theta_is_evals_rnea() {
 
 #[test]
 fn excite_identify_validate_plot_and_read_back() {
-    let (log, other, plot, toml) = (scratch("ex.csv"), scratch("ex2.csv"), scratch("fit.png"), scratch("identified.robot.toml"));
+    let (log, other, plot, toml) =
+        (scratch("ex.csv"), scratch("ex2.csv"), scratch("fit.png"), scratch("identified.robot.toml"));
     let model = "builtin:puma560";
     let log_s = log.to_str().unwrap();
     run_ok(&["excite", model, "--evaluations", "10", "-o", log_s]);
@@ -95,15 +96,24 @@ fn excite_identify_validate_plot_and_read_back() {
     let (header, rows) = csv(&log);
     assert_eq!(header[..3], ["time", "q:q1", "q:q2"]);
     assert_eq!(rows.len(), 1001);
-    let limits = [(-2.792526803190927, 2.792526803190927), (-0.7853981633974483, 3.9269908169872414)];
+    let limits = [(-2.792526803190927, 2.792526803190927), (-std::f64::consts::FRAC_PI_4, 1.25 * std::f64::consts::PI)];
     for row in &rows {
         for (j, (lo, hi)) in limits.iter().enumerate() {
             assert!(row[1 + j] > *lo && row[1 + j] < *hi, "q{} = {}", j + 1, row[1 + j]);
         }
     }
     let out = run_ok(&[
-        "identify", model, "--log", log_s, "--validate", other.to_str().unwrap(), "--json", "--plot",
-        plot.to_str().unwrap(), "--output", toml.to_str().unwrap(),
+        "identify",
+        model,
+        "--log",
+        log_s,
+        "--validate",
+        other.to_str().unwrap(),
+        "--json",
+        "--plot",
+        plot.to_str().unwrap(),
+        "--output",
+        toml.to_str().unwrap(),
     ]);
     let report: Value = serde_json::from_str(&out).unwrap();
     let parameters = report["parameters"].as_array().unwrap();
@@ -141,14 +151,31 @@ fn simulate_writes_abas_qdd_and_its_log_identifies_the_robot() {
     let (log, commands, sim) = (scratch("rr.csv"), scratch("rr_targets.csv"), scratch("rr_sim.csv"));
     let model = "builtin:rr_payload";
     let out = lagrange(
-        &["excite", model, "--evaluations", "10", "-o", log.to_str().unwrap(), "--commands", commands.to_str().unwrap()],
+        &[
+            "excite",
+            model,
+            "--evaluations",
+            "10",
+            "-o",
+            log.to_str().unwrap(),
+            "--commands",
+            commands.to_str().unwrap(),
+        ],
         None,
     );
     assert!(out.status.success());
     let stderr = text(&out.stderr);
     let initial = stderr.split("--initial ").nth(1).unwrap().trim().to_string();
     run_ok(&[
-        "simulate", model, "--command", commands.to_str().unwrap(), "--initial", &initial, "--duration", "10", "--csv",
+        "simulate",
+        model,
+        "--command",
+        commands.to_str().unwrap(),
+        "--initial",
+        &initial,
+        "--duration",
+        "10",
+        "--csv",
         sim.to_str().unwrap(),
     ]);
     // qdd: columns are ABA's q̈ at each row's state and torque.
@@ -166,10 +193,16 @@ fn simulate_writes_abas_qdd_and_its_log_identifies_the_robot() {
     for (k, r) in picked.iter().enumerate() {
         let aba = numbers(&eval["results"][k]["aba"]);
         for (j, name) in ["qdd:q1", "qdd:q2"].iter().enumerate() {
-            assert!((r[col(name)] - aba[j]).abs() < 1e-12 * aba[j].abs().max(1.0), "{name}: {} vs {}", r[col(name)], aba[j]);
+            assert!(
+                (r[col(name)] - aba[j]).abs() < 1e-12 * aba[j].abs().max(1.0),
+                "{name}: {} vs {}",
+                r[col(name)],
+                aba[j]
+            );
         }
     }
-    let report: Value = serde_json::from_str(&run_ok(&["identify", model, "--log", sim.to_str().unwrap(), "--json"])).unwrap();
+    let report: Value =
+        serde_json::from_str(&run_ok(&["identify", model, "--log", sim.to_str().unwrap(), "--json"])).unwrap();
     for p in report["parameters"].as_array().unwrap() {
         let (value, nominal) = (p["value"].as_f64().unwrap(), p["nominal"].as_f64().unwrap());
         assert!((value - nominal).abs() < 1e-8 * nominal.abs().max(1.0), "{}: {value} vs {nominal}", p["name"]);
@@ -198,7 +231,10 @@ fn bad_logs_are_refused_with_file_line_and_what_was_expected() {
     let cases = [
         ("time,q:q1,q:q2,tau:q1\n0,0,0,0\n", ":1: no column `tau:q2`"),
         ("time,q:q1,q:elbow,tau:q1,tau:q2\n0,0,0,0,0\n", ":1: column `q:elbow`: the model has no joint `elbow`"),
-        ("time,q:q1,q:q2,tau:q1,tau:q2\n0,0,0,0,0\n0.1,0,zero,0,0\n", ":3: column `q:q2`: `zero` is not a finite number"),
+        (
+            "time,q:q1,q:q2,tau:q1,tau:q2\n0,0,0,0,0\n0.1,0,zero,0,0\n",
+            ":3: column `q:q2`: `zero` is not a finite number",
+        ),
         ("time,q:q1,q:q2,tau:q1,tau:q2\n0,0,0,0,0\n0.1,0,0,0\n", ":3: 4 cells, expected 5"),
         ("", ":1: empty file"),
     ];

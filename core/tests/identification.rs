@@ -46,16 +46,18 @@ fn geared_rr() -> Model {
         joint_coulomb: Coulomb { positive: 0.2, negative: -0.1 },
         ..Actuator::default()
     };
-    let stribeck = Actuator { stribeck: Some(Stribeck { static_levels: Coulomb::symmetric(0.9), velocity: 0.3 }), ..motor };
+    let stribeck =
+        Actuator { stribeck: Some(Stribeck { static_levels: Coulomb::symmetric(0.9), velocity: 0.3 }), ..motor };
     robots::builtin("rr_payload").unwrap().model.with_actuators(&[motor, stribeck])
 }
 
 /// Models with rigid bodies, armatures, every kind of friction, prismatic joints.
 fn models() -> Vec<Model> {
-    let mut out: Vec<Model> = ["puma560", "rr_payload", "rr_simulink", "scara", "rp_arm", "cartesian_ppp", "one_link_geared_arm"]
-        .iter()
-        .map(|n| robots::builtin(n).unwrap().model)
-        .collect();
+    let mut out: Vec<Model> =
+        ["puma560", "rr_payload", "rr_simulink", "scara", "rp_arm", "cartesian_ppp", "one_link_geared_arm"]
+            .iter()
+            .map(|n| robots::builtin(n).unwrap().model)
+            .collect();
     out.push(geared_rr());
     out
 }
@@ -120,7 +122,8 @@ fn the_built_in_robots_are_physically_consistent_but_the_puma() {
         let model = robots::builtin(name).unwrap().model;
         let parameters = StandardParameters::new(&model, true);
         let nominal = parameters.values(&model);
-        let found: Vec<String> = inconsistencies(&parameters, &nominal, &nominal).iter().map(ToString::to_string).collect();
+        let found: Vec<String> =
+            inconsistencies(&parameters, &nominal, &nominal).iter().map(ToString::to_string).collect();
         if *name == "puma560" {
             // The Toolbox's Puma: link 1 is massless yet has I_zz = 0.35 kg m², and link
             // 3's principal moments 0.0125 + 0.066 < 0.086 kg m² break the triangle inequality.
@@ -184,7 +187,11 @@ fn the_rank_tolerance_sits_in_a_wide_gap() {
         let a = base.map();
         let dependence = (&w * a.transpose() * (&a * a.transpose()).try_inverse().unwrap() * &a - &w).amax() / w.amax();
         assert!(dependence < 1e-10, "{}: {dependence:e}", model.name());
-        println!("{}: p = {p}, rank {}, smallest unit singular value {smallest:.3e}, cond {condition:.1}", model.name(), base.rank());
+        println!(
+            "{}: p = {p}, rank {}, smallest unit singular value {smallest:.3e}, cond {condition:.1}",
+            model.name(),
+            base.rank()
+        );
     }
 }
 
@@ -236,7 +243,16 @@ fn rr_arm_base_parameters_are_the_chapters_theta_and_two_first_moments() {
     assert_eq!((parameters.len(), base.rank()), (20, 6));
     println!("{:#?}", base.names());
     // (5.40) with the corrected (5.41) and (5.42) is RNEA.
-    let nominal = [rr_payload::M1, rr_payload::M2, rr_payload::PAYLOAD, rr_payload::LC1, rr_payload::LC2, rr_payload::I1, rr_payload::I2, 0.0];
+    let nominal = [
+        rr_payload::M1,
+        rr_payload::M2,
+        rr_payload::PAYLOAD,
+        rr_payload::LC1,
+        rr_payload::LC2,
+        rr_payload::I1,
+        rr_payload::I2,
+        0.0,
+    ];
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     let mut data = Data::new(&model);
     for _ in 0..20 {
@@ -284,7 +300,8 @@ fn rr_arm_base_parameters_are_the_chapters_theta_and_two_first_moments() {
     let sv = m.clone().svd(false, false).singular_values;
     assert!(sv.min() > 1e-3 * sv.max(), "M has rank 4: {sv}");
     // The two base parameters the chapter leaves out are first moments across the links.
-    let across: Vec<&String> = base.names().iter().filter(|n| n.starts_with("link1.my") || n.starts_with("link2.my")).collect();
+    let across: Vec<&String> =
+        base.names().iter().filter(|n| n.starts_with("link1.my") || n.starts_with("link2.my")).collect();
     assert_eq!(across.len(), 2, "{:?}", base.names());
 }
 
@@ -452,5 +469,8 @@ fn nearest_standard_parameters_reproduce_the_base_ones_and_flag_impossible_ones(
     bad[10] = -0.5;
     bad[19] += 10.0;
     let found: Vec<String> = inconsistencies(&parameters, &nominal, &bad).iter().map(ToString::to_string).collect();
-    assert!(found.iter().any(|f| f.contains("link2: mass")) && found.iter().any(|f| f.contains("triangle")), "{found:?}");
+    assert!(
+        found.iter().any(|f| f.contains("link2: mass")) && found.iter().any(|f| f.contains("triangle")),
+        "{found:?}"
+    );
 }

@@ -65,7 +65,11 @@ pub fn nearest_standard(base: &BaseParameters, nominal: &DVector<f64>, beta: &DV
 ///
 /// # Panics
 /// When `theta` or `nominal` does not have one entry per parameter.
-pub fn inconsistencies(parameters: &StandardParameters, nominal: &DVector<f64>, theta: &DVector<f64>) -> Vec<Inconsistency> {
+pub fn inconsistencies(
+    parameters: &StandardParameters,
+    nominal: &DVector<f64>,
+    theta: &DVector<f64>,
+) -> Vec<Inconsistency> {
     assert!(theta.len() == parameters.len() && nominal.len() == parameters.len(), "one value per parameter");
     let tol = 1e-9 * nominal.amax().max(f64::MIN_POSITIVE);
     let names = parameters.names();

@@ -103,12 +103,14 @@ pub fn feasible(model: &Model, x: &[f64], options: &ExcitationOptions) -> Fourie
     let (n, h) = (model.nv(), options.harmonics.max(1));
     let a = DMatrix::from_fn(n, h, |j, l| x[j * h + l] / (l + 1) as f64);
     let b = DMatrix::from_fn(n, h, |j, l| x[n * h + j * h + l] / (l + 1) as f64);
-    let offset = DVector::from_iterator(n, (0..n).map(|j| {
-        let (lo, hi) = position_range(model, j);
-        0.5 * (lo + hi)
-    }));
-    let mut trajectory =
-        FourierTrajectory { base_frequency: std::f64::consts::TAU / options.period, offset, a, b };
+    let offset = DVector::from_iterator(
+        n,
+        (0..n).map(|j| {
+            let (lo, hi) = position_range(model, j);
+            0.5 * (lo + hi)
+        }),
+    );
+    let mut trajectory = FourierTrajectory { base_frequency: std::f64::consts::TAU / options.period, offset, a, b };
     // Check on a grid four times finer than the objective's, so the motion between
     // its samples stays inside too.
     let grid = 4 * options.samples.max(8);

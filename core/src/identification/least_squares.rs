@@ -49,7 +49,7 @@ pub enum LeastSquaresError {
 /// # Panics
 /// When the row counts disagree or are not a multiple of `nv`.
 pub fn weighted_least_squares(y: &DMatrix<f64>, tau: &DVector<f64>, nv: usize) -> Result<Estimate, LeastSquaresError> {
-    assert!(nv > 0 && y.nrows() == tau.len() && y.nrows() % nv == 0, "rows come in groups of nv");
+    assert!(nv > 0 && y.nrows() == tau.len() && y.nrows().is_multiple_of(nv), "rows come in groups of nv");
     let (rows, unknowns) = y.shape();
     if rows <= unknowns {
         return Err(LeastSquaresError::TooFewRows { rows, unknowns });
@@ -90,9 +90,8 @@ pub fn weighted_least_squares(y: &DMatrix<f64>, tau: &DVector<f64>, nv: usize) -
     let std_dev = DVector::from_iterator(
         unknowns,
         (0..unknowns).map(|i| {
-            let var: f64 = (0..svd_w.singular_values.len())
-                .map(|k| (v_t[(k, i)] / svd_w.singular_values[k]).powi(2))
-                .sum();
+            let var: f64 =
+                (0..svd_w.singular_values.len()).map(|k| (v_t[(k, i)] / svd_w.singular_values[k]).powi(2)).sum();
             (sigma2 * var).sqrt()
         }),
     );

@@ -85,7 +85,8 @@ impl StandardParameters {
         }
         if actuators {
             for dof in (0..model.nv()).filter(|&k| model.scalar_q_index(k).is_some()) {
-                let mut list = vec![Friction::Armature, Friction::Viscous, Friction::Coulomb(true), Friction::Coulomb(false)];
+                let mut list =
+                    vec![Friction::Armature, Friction::Viscous, Friction::Coulomb(true), Friction::Coulomb(false)];
                 if model.dof_joint(dof).actuator.stribeck.is_some() {
                     list.extend([Friction::Static(true), Friction::Static(false)]);
                 }
@@ -135,7 +136,8 @@ impl StandardParameters {
                     let joint = model.dof_joint(dof);
                     let a = &joint.actuator;
                     let coulomb = a.coulomb() + Coulomb::symmetric(joint.dynamics.friction);
-                    let level = |levels: Coulomb, positive: bool| if positive { levels.positive } else { levels.negative };
+                    let level =
+                        |levels: Coulomb, positive: bool| if positive { levels.positive } else { levels.negative };
                     match which {
                         Friction::Armature => a.armature(),
                         Friction::Viscous => a.viscous() + joint.dynamics.damping,

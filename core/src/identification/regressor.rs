@@ -73,7 +73,8 @@ pub fn regressor(
             }
             Parameter::Joint { dof, which } => {
                 let v = qd[dof];
-                let stribeck = model.dof_joint(dof).actuator.stribeck.map_or(0.0, |s| (-(v / s.velocity).powi(2)).exp());
+                let stribeck =
+                    model.dof_joint(dof).actuator.stribeck.map_or(0.0, |s| (-(v / s.velocity).powi(2)).exp());
                 let moving = |positive: bool| f64::from(u8::from(if positive { v > 0.0 } else { v < 0.0 }));
                 y[(dof, column)] = match which {
                     Friction::Armature => qdd[dof],

@@ -33,7 +33,7 @@ impl Kronecker {
         let mut primes = Vec::with_capacity(dim);
         let mut candidate = 2u64;
         while primes.len() < dim {
-            if (2..candidate).take_while(|d| d * d <= candidate).all(|d| candidate % d != 0) {
+            if (2..candidate).take_while(|d| d * d <= candidate).all(|d| !candidate.is_multiple_of(d)) {
                 primes.push(candidate);
             }
             candidate += 1;
