@@ -216,11 +216,17 @@ pub fn run(
         },
         results,
     };
+    write_json(&output, pretty)?;
+    Ok(())
+}
+
+/// `value` as JSON on stdout (pretty-printed when `pretty`), then a newline.
+pub(crate) fn write_json(value: &impl Serialize, pretty: bool) -> Result<(), serde_json::Error> {
     let stdout = std::io::stdout().lock();
     if pretty {
-        serde_json::to_writer_pretty(stdout, &output)?;
+        serde_json::to_writer_pretty(stdout, value)?;
     } else {
-        serde_json::to_writer(stdout, &output)?;
+        serde_json::to_writer(stdout, value)?;
     }
     println!();
     Ok(())

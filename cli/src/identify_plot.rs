@@ -6,7 +6,7 @@ use std::path::Path;
 use nalgebra::DVector;
 use plotters::prelude::*;
 
-use crate::plot::{PlotError, range};
+use crate::plot::{PlotError, legend, range};
 
 /// (time [s] per sample, logged τ, predicted τ), both sample-major (samples × joints).
 pub type Series<'a> = (&'a [f64], &'a DVector<f64>, &'a DVector<f64>);
@@ -56,14 +56,7 @@ pub fn draw(
                     .label(legend)
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 14))
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()
-                .map_err(|e| fail(&e))?;
+            legend(&mut chart).map_err(|e| fail(&e))?;
         }
     }
     root.present().map_err(|e| fail(&e))

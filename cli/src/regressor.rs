@@ -88,12 +88,6 @@ pub fn run(
         base_nominal: base.project(&nominal).iter().copied().collect(),
         results,
     };
-    let stdout = std::io::stdout().lock();
-    if pretty {
-        serde_json::to_writer_pretty(stdout, &output)?;
-    } else {
-        serde_json::to_writer(stdout, &output)?;
-    }
-    println!();
+    eval::write_json(&output, pretty)?;
     Ok(())
 }

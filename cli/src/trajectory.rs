@@ -92,8 +92,8 @@ impl Trajectory {
         }
     }
 
-    /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:`, `qdd:`
-    /// (and `current:`) per velocity coordinate, `coupling:` per coupled follower (its
+    /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:` (and
+    /// `current:`), `qdd:` per velocity coordinate, `coupling:` per coupled follower (its
     /// holding force [N m or N]), then `energy` (and `contacts`, the number of contact
     /// points, and `penetration` \[m\], the deepest, in a world; and `loop_residual`
     /// [m or rad], the largest closure error, for a model with loops).
@@ -102,7 +102,8 @@ impl Trajectory {
         for j in &self.q_names {
             out.push_str(&format!(",q:{j}"));
         }
-        for prefix in ["qd", "tau", "qdd"].iter().chain(if self.has_motors { &["current"][..] } else { &[] }) {
+        let current: &[&str] = if self.has_motors { &["current"] } else { &[] };
+        for prefix in ["qd", "tau"].iter().chain(current).chain(&["qdd"]) {
             for j in &self.v_names {
                 out.push_str(&format!(",{prefix}:{j}"));
             }
@@ -114,10 +115,11 @@ impl Trajectory {
         out.push_str(if self.loop_residual.is_some() { ",loop_residual\n" } else { "\n" });
         for s in 0..self.time.len() {
             out.push_str(&format!("{}", self.time[s]));
-            let mut groups = vec![&self.q[s], &self.qd[s], &self.tau[s], &self.qdd[s]];
+            let mut groups = vec![&self.q[s], &self.qd[s], &self.tau[s]];
             if self.has_motors {
                 groups.push(&self.current[s]);
             }
+            groups.push(&self.qdd[s]);
             groups.push(&self.follower_force[s]);
             for group in groups {
                 for v in group {
