@@ -214,14 +214,41 @@ pub fn run(
         },
         results,
     };
+    write_json(&output, pretty)?;
+    Ok(())
+}
+
+/// `value` as JSON on stdout (pretty-printed when `pretty`), then a newline.
+pub(crate) fn write_json(value: &impl Serialize, pretty: bool) -> Result<(), serde_json::Error> {
     let stdout = std::io::stdout().lock();
     if pretty {
-        serde_json::to_writer_pretty(stdout, &output)?;
+        serde_json::to_writer_pretty(stdout, value)?;
     } else {
-        serde_json::to_writer(stdout, &output)?;
+        serde_json::to_writer(stdout, value)?;
     }
     println!();
     Ok(())
+}
+
+/// States (q, q̇, q̈) in a model's coordinates.
+pub(crate) type States = Vec<(DVector<f64>, DVector<f64>, DVector<f64>)>;
+
+/// The states of the file at `path` in `model`'s coordinates (q, q̇, q̈; missing
+/// vectors zero) and the joints in the file's order (`joint_names`, else the model's):
+/// the states file of `eval`, for a model without couplings (`regressor` reads it).
+pub(crate) fn read_model_states(model: &Model, path: &Path) -> Result<(Vec<usize>, States), EvalError> {
+    let name = path.display().to_string();
+    let file = read_states_file(path, "regressor", "`q`, `qd`, `qdd`")?;
+    let order = Order::new(model, joint_order(model, None, file.joint_names.as_deref(), &name)?);
+    let mut states = Vec::with_capacity(file.states.len());
+    for (index, state) in file.states.iter().enumerate() {
+        let vector = |field: &'static str, values: &Option<Vec<f64>>| {
+            to_model_order(values, &order.v, DVector::zeros(model.nv()), &name, index, field)
+        };
+        let q = configuration(model, &order, state, &name, index)?;
+        states.push((q, vector("qd", &state.qd)?, vector("qdd", &state.qdd)?));
+    }
+    Ok((order.v, states))
 }
 
 /// Warns when state `index`'s configuration leaves a loop closure open (its

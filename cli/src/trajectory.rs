@@ -34,8 +34,11 @@ pub struct Trajectory {
     pub q: Vec<Vec<f64>>,
     /// [rad/s or m/s]
     pub qd: Vec<Vec<f64>>,
-    /// [N m or N] actuator torques.
+    /// [N m or N] actuator torques, joint side (after the gearbox and saturation,
+    /// before friction: τ = rnea(q, q̇, q̈) + friction(q̇) when no joint sticks).
     pub tau: Vec<Vec<f64>>,
+    /// [rad/s² or m/s²] the accelerations the simulator computes at the sample's state.
+    pub qdd: Vec<Vec<f64>>,
     /// \[A\] motor currents.
     pub current: Vec<Vec<f64>>,
     /// \[J\] kinetic + potential energy.
@@ -78,6 +81,7 @@ impl Trajectory {
         self.q.push(state.q.iter().copied().collect());
         self.qd.push(state.qd.iter().copied().collect());
         self.tau.push(sim.applied_torque().iter().copied().collect());
+        self.qdd.push(sim.acceleration().iter().copied().collect());
         self.current.push(sim.motor_current().iter().copied().collect());
         let multipliers = sim.constraint_multipliers();
         let couplings = self.followers.len();
@@ -89,7 +93,7 @@ impl Trajectory {
     }
 
     /// The CSV text: `time` then `q:` per configuration coordinate, `qd:`, `tau:` (and
-    /// `current:`) per velocity coordinate, `coupling:` per coupled follower (its
+    /// `current:`), `qdd:` per velocity coordinate, `coupling:` per coupled follower (its
     /// holding force [N m or N]), then `energy` (and `contacts`, the number of contact
     /// points, and `penetration` \[m\], the deepest, in a world; and `loop_residual`
     /// [m or rad], the largest closure error, for a model with loops).
@@ -98,7 +102,8 @@ impl Trajectory {
         for j in &self.q_names {
             out.push_str(&format!(",q:{j}"));
         }
-        for prefix in ["qd", "tau"].iter().chain(if self.has_motors { &["current"][..] } else { &[] }) {
+        let current: &[&str] = if self.has_motors { &["current"] } else { &[] };
+        for prefix in ["qd", "tau"].iter().chain(current).chain(&["qdd"]) {
             for j in &self.v_names {
                 out.push_str(&format!(",{prefix}:{j}"));
             }
@@ -114,6 +119,7 @@ impl Trajectory {
             if self.has_motors {
                 groups.push(&self.current[s]);
             }
+            groups.push(&self.qdd[s]);
             groups.push(&self.follower_force[s]);
             for group in groups {
                 for v in group {
