@@ -19,6 +19,9 @@
 //! | K, P | [`kinetic_energy`], [`potential_energy`] |
 //! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
 //!
+//! [`kinematics`] holds inverse kinematics (numerical, and the Puma 560's closed form)
+//! and the Toolbox's `jtraj` / `ctraj` trajectories.
+//!
 //! [`textbook`] is the chapter's Euler–Lagrange path, an independent reference;
 //! [`inertia`] holds the rigid-body inertia formulas of section 5.1.
 //!
@@ -53,6 +56,7 @@ pub mod contact;
 mod data;
 pub mod dh;
 pub mod inertia;
+pub mod kinematics;
 mod model;
 pub mod robots;
 pub mod simulate;

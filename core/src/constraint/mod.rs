@@ -23,8 +23,8 @@ mod rows;
 
 use nalgebra::{DMatrix, DVector};
 
-pub use dynamics::{constrained_aba, constraint_rank};
 pub(crate) use dynamics::enforce;
+pub use dynamics::{constrained_aba, constraint_rank};
 pub use min_norm::RANK_TOLERANCE;
 pub use project::{CLOSURE_TOLERANCE, ProjectionError, project_configuration, project_velocity};
 pub(crate) use project::{project_configuration_holding, project_velocity_holding};
