@@ -86,11 +86,17 @@ fn the_panda_s_second_finger_follows_the_first_exactly() {
     let panda = load(&lagrange_test_support::kept(PANDA));
     let model = panda.model().clone();
     let [coupling] = model.couplings() else { panic!("one <mimic>: {:?}", model.couplings()) };
-    assert_eq!((coupling.spec.follower.as_str(), coupling.spec.leader.as_str()), ("panda_finger_joint2", "panda_finger_joint1"));
+    assert_eq!(
+        (coupling.spec.follower.as_str(), coupling.spec.leader.as_str()),
+        ("panda_finger_joint2", "panda_finger_joint1")
+    );
     let (follower, leader) = (coupling.follower_q, coupling.leader_q);
     let mut sim = Simulator::new(model.clone(), Integrator::Rk4, 1e-3).unwrap();
     // The first finger driven open and closed by a force; the second has none.
-    let mut state = SimState::at_rest(DVector::from_iterator(model.nq(), (0..model.nq()).map(|i| if i == leader || i == follower { 0.02 } else { 0.0 })));
+    let mut state = SimState::at_rest(DVector::from_iterator(
+        model.nq(),
+        (0..model.nq()).map(|i| if i == leader || i == follower { 0.02 } else { 0.0 }),
+    ));
     sim.project_state(&mut state).unwrap();
     let mut worst = 0.0_f64;
     let (mut lowest, mut highest) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -104,7 +110,9 @@ fn the_panda_s_second_finger_follows_the_first_exactly() {
         lowest = lowest.min(state.q[leader]);
         highest = highest.max(state.q[leader]);
     }
-    eprintln!("Panda fingers: follower − leader ≤ {worst:.1e} m while the leader moved in [{lowest:.4}, {highest:.4}] m");
+    eprintln!(
+        "Panda fingers: follower − leader ≤ {worst:.1e} m while the leader moved in [{lowest:.4}, {highest:.4}] m"
+    );
     assert!(highest - lowest > 0.01, "the fingers move ({lowest} to {highest} m)");
     assert!(worst < 1e-12, "the follower is off its leader by {worst:e} m");
 }
