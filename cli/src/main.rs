@@ -10,7 +10,10 @@ mod eval;
 mod eval_reduction;
 mod font;
 mod friction_args;
+mod ikine;
 mod inspect;
+mod path;
+mod path_plot;
 mod plot;
 mod scene;
 mod simulate;
@@ -124,6 +127,30 @@ enum Command {
         #[command(flatten)]
         load: source::LoadArgs,
     },
+    /// Inverse kinematics: the joint positions putting a frame at a pose. The built-in
+    /// Puma 560's end effector has the closed form of its eight configurations (the
+    /// Toolbox's `ikine_a`); any other frame or robot is solved numerically within the
+    /// joint limits (Levenberg–Marquardt, seeded starts).
+    Ikine {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: ikine::IkineArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
+    /// A Cartesian straight line (the Toolbox's `ctraj`: trapezoidal time scaling,
+    /// orientation on the SO(3) geodesic) solved step by step into joint positions and
+    /// velocities, each step's inverse kinematics seeded from the previous one; CSV for
+    /// `simulate --command`, PNG plot.
+    Trajectory {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: path::PathArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
 }
 
 /// `compare-rapier`: the scene of `--scene`, or the model comparison of MODEL (clap
@@ -161,6 +188,8 @@ fn main() -> ExitCode {
             Ok(false) => return ExitCode::FAILURE,
             Err(error) => Err(error.to_string()),
         },
+        Command::Ikine { model, args, load } => ikine::run(&model, &args, &load).map_err(|e| e.to_string()),
+        Command::Trajectory { model, args, load } => path::run(&model, &args, &load).map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -84,13 +84,13 @@ pub fn draw(trajectory: &Trajectory, name: &str, path: &Path) -> Result<(), Plot
 }
 
 /// Per-joint columns of per-sample rows.
-fn columns(rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
+pub(crate) fn columns(rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let n = rows.first().map_or(0, Vec::len);
     (0..n).map(|j| rows.iter().map(|r| r[j]).collect()).collect()
 }
 
 /// A y range covering every value with a margin (never empty).
-fn range(series: &[Vec<f64>]) -> (f64, f64) {
+pub(crate) fn range(series: &[Vec<f64>]) -> (f64, f64) {
     let (lo, hi) = series
         .iter()
         .flatten()
