@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 use plotters::prelude::*;
 
 use crate::path::JointPath;
-use crate::plot::{PlotError, columns, range};
+use crate::plot::{PlotError, columns, draw_panel, range};
 
 /// Draws `path` of robot `name` (the line from `from` to `to`, m, world) into the PNG `file`.
 pub fn draw(
@@ -26,33 +26,7 @@ pub fn draw(
     let (top, bottom) = root.split_vertically(480);
 
     let q: Vec<Vec<f64>> = path.q.iter().map(|q| q.as_slice().to_vec()).collect();
-    let series = columns(&q);
-    let (lo, hi) = range(&series);
-    let t_end = path.time.last().copied().unwrap_or(1.0).max(1e-9);
-    let mut chart = ChartBuilder::on(&top)
-        .margin(12)
-        .x_label_area_size(36)
-        .y_label_area_size(70)
-        .caption("joint positions [rad or m]", ("sans-serif", 18))
-        .build_cartesian_2d(0.0..t_end, lo..hi)
-        .map_err(|e| fail(&e))?;
-    chart.configure_mesh().x_desc("time [s]").label_style(("sans-serif", 14)).draw().map_err(|e| fail(&e))?;
-    for (j, values) in series.iter().enumerate() {
-        let color = Palette99::pick(j).to_rgba();
-        chart
-            .draw_series(LineSeries::new(path.time.iter().copied().zip(values.iter().copied()), color.stroke_width(2)))
-            .map_err(|e| fail(&e))?
-            .label(path.joints[j].clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
-    }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 14))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(|e| fail(&e))?;
+    draw_panel(&top, "joint positions [rad or m]", &path.time, &columns(&q), &path.joints).map_err(|e| fail(&e))?;
 
     // plotters' 3-D y axis is vertical: plot (x, z, y) of the world.
     let axis = |k: usize| range(&[path.tool.iter().map(|p| p[k]).chain([from[k], to[k]]).collect()]);

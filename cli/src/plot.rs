@@ -48,39 +48,48 @@ pub fn draw(trajectory: &Trajectory, name: &str, path: &Path) -> Result<(), Plot
     root.fill(&WHITE).map_err(|e| fail(&e))?;
     let root = root.titled(&format!("{name}: simulation"), ("sans-serif", 26)).map_err(|e| fail(&e))?;
     let areas = root.split_evenly((panels.len(), 1));
-    let t_end = trajectory.time.last().copied().unwrap_or(1.0).max(1e-9);
     for (area, (label, series, names)) in areas.iter().zip(&panels) {
-        let (lo, hi) = range(series);
-        let mut chart = ChartBuilder::on(area)
-            .margin(12)
-            .x_label_area_size(36)
-            .y_label_area_size(70)
-            .caption(*label, ("sans-serif", 18))
-            .build_cartesian_2d(trajectory.time[0]..t_end, lo..hi)
-            .map_err(|e| fail(&e))?;
-        chart.configure_mesh().x_desc("time [s]").label_style(("sans-serif", 14)).draw().map_err(|e| fail(&e))?;
-        for (j, values) in series.iter().enumerate() {
-            let color = Palette99::pick(j).to_rgba();
-            let name = names.get(j).cloned().unwrap_or_default();
-            chart
-                .draw_series(LineSeries::new(
-                    trajectory.time.iter().copied().zip(values.iter().copied()),
-                    color.stroke_width(2),
-                ))
-                .map_err(|e| fail(&e))?
-                .label(name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| fail(&e))?;
+        draw_panel(area, label, &trajectory.time, series, names).map_err(|e| fail(&e))?;
     }
     root.present().map_err(|e| fail(&e))
+}
+
+/// One panel: `series` (one line each, named by `names`) against `time` \[s\], labelled `label`.
+pub(crate) fn draw_panel(
+    area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    label: &str,
+    time: &[f64],
+    series: &[Vec<f64>],
+    names: &[String],
+) -> Result<(), String> {
+    let fail = |e: &dyn std::fmt::Display| e.to_string();
+    let (lo, hi) = range(series);
+    let t_end = time.last().copied().unwrap_or(1.0).max(1e-9);
+    let mut chart = ChartBuilder::on(area)
+        .margin(12)
+        .x_label_area_size(36)
+        .y_label_area_size(70)
+        .caption(label, ("sans-serif", 18))
+        .build_cartesian_2d(time[0]..t_end, lo..hi)
+        .map_err(|e| fail(&e))?;
+    chart.configure_mesh().x_desc("time [s]").label_style(("sans-serif", 14)).draw().map_err(|e| fail(&e))?;
+    for (j, values) in series.iter().enumerate() {
+        let color = Palette99::pick(j).to_rgba();
+        let name = names.get(j).cloned().unwrap_or_default();
+        chart
+            .draw_series(LineSeries::new(time.iter().copied().zip(values.iter().copied()), color.stroke_width(2)))
+            .map_err(|e| fail(&e))?
+            .label(name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(|e| fail(&e))
 }
 
 /// Per-joint columns of per-sample rows.
