@@ -17,6 +17,10 @@ mod identify_plot;
 mod inspect;
 mod opspace;
 mod parameter_args;
+mod ikine;
+mod inspect;
+mod path;
+mod path_plot;
 mod plot;
 mod regressor;
 mod scene;
@@ -181,6 +185,27 @@ enum Command {
         model: PathBuf,
         #[command(flatten)]
         args: identify::IdentifyArgs,
+    /// Inverse kinematics: the joint positions putting a frame at a pose. The built-in
+    /// Puma 560's end effector has the closed form of its eight configurations (the
+    /// Toolbox's `ikine_a`); any other frame or robot is solved numerically within the
+    /// joint limits (Levenberg–Marquardt, seeded starts).
+    Ikine {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: ikine::IkineArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
+    /// A Cartesian straight line (the Toolbox's `ctraj`: trapezoidal time scaling,
+    /// orientation on the SO(3) geodesic) solved step by step into joint positions and
+    /// velocities, each step's inverse kinematics seeded from the previous one; CSV for
+    /// `simulate --command`, PNG plot.
+    Trajectory {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: path::PathArgs,
         #[command(flatten)]
         load: source::LoadArgs,
     },
@@ -227,6 +252,8 @@ fn main() -> ExitCode {
         }
         Command::Excite { model, args, load } => excite::run(&model, &args, &load).map_err(|e| e.to_string()),
         Command::Identify { model, args, load } => identify::run(&model, &args, &load).map_err(|e| e.to_string()),
+        Command::Ikine { model, args, load } => ikine::run(&model, &args, &load).map_err(|e| e.to_string()),
+        Command::Trajectory { model, args, load } => path::run(&model, &args, &load).map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

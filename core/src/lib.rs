@@ -21,6 +21,9 @@
 //! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
 //! | τ = Y(q, q̇, q̈) Θ, base parameters, least squares (5.40)–(5.43) | [`identification`] |
 //!
+//! [`kinematics`] holds inverse kinematics (numerical, and the Puma 560's closed form)
+//! and the Toolbox's `jtraj` / `ctraj` trajectories.
+//!
 //! [`textbook`] is the chapter's Euler–Lagrange path, an independent reference;
 //! [`inertia`] holds the rigid-body inertia formulas of section 5.1.
 //!
@@ -56,6 +59,7 @@ mod data;
 pub mod dh;
 pub mod identification;
 pub mod inertia;
+pub mod kinematics;
 mod model;
 pub mod robots;
 pub mod simulate;
