@@ -14,11 +14,10 @@ mod friction_args;
 mod identify;
 mod identify_log;
 mod identify_plot;
+mod ikine;
 mod inspect;
 mod opspace;
 mod parameter_args;
-mod ikine;
-mod inspect;
 mod path;
 mod path_plot;
 mod plot;
@@ -185,6 +184,9 @@ enum Command {
         model: PathBuf,
         #[command(flatten)]
         args: identify::IdentifyArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
     /// Inverse kinematics: the joint positions putting a frame at a pose. The built-in
     /// Puma 560's end effector has the closed form of its eight configurations (the
     /// Toolbox's `ikine_a`); any other frame or robot is solved numerically within the

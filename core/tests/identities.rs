@@ -291,3 +291,19 @@ fn coriolis_matrix_is_the_christoffel_sum() {
         assert_close(c.as_slice(), from_symbols.as_slice(), TIGHT, "C vs Σ c_ijk q̇_i");
     });
 }
+
+#[test]
+fn forward_kinematics_motion_is_gravity_free_whatever_ran_before() {
+    for_every_case(|model, q, qd, qdd| {
+        let mut fresh = Data::new(model);
+        forward_kinematics_motion(model, &mut fresh, q, qd, Some(qdd));
+        let mut data = Data::new(model);
+        // rnea and aba leave the fictitious base acceleration −g in the world's entry.
+        rnea(model, &mut data, q, qd, qdd);
+        aba(model, &mut data, q, qd, qdd);
+        forward_kinematics_motion(model, &mut data, q, qd, Some(qdd));
+        for (after, alone) in data.a.iter().zip(&fresh.a) {
+            assert_close(after.to_vector().as_slice(), alone.to_vector().as_slice(), 0.0, "a after rnea and aba");
+        }
+    });
+}

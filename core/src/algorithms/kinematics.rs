@@ -47,6 +47,9 @@ pub fn forward_kinematics_motion(
         check::joint_vector(model, qdd, "qdd");
     }
     forward_kinematics(model, data, q);
+    // The world at rest (`rnea` and `aba` leave the fictitious base acceleration −g there).
+    data.v[0] = Motion::zero();
+    data.a[0] = Motion::zero();
     for i in 1..model.n_bodies() {
         let joint = model.joint(i);
         let range = block(model, i);

@@ -35,10 +35,6 @@ pub fn regressor(
     y: &mut DMatrix<f64>,
 ) {
     assert_eq!(y.shape(), (model.nv(), parameters.len()), "the regressor is nv × p");
-    // The world at rest: `forward_kinematics_motion` starts from `data.v[0]`, `data.a[0]`,
-    // which `rnea` and `aba` leave at the fictitious base acceleration −g.
-    data.v[0] = Motion::zero();
-    data.a[0] = Motion::zero();
     crate::forward_kinematics_motion(model, data, q, qd, Some(qdd));
     y.fill(0.0);
     let mut projected = [0.0; 6];
