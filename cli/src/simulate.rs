@@ -45,7 +45,9 @@ pub struct SimulateArgs {
     #[arg(long, default_value_t = 1e-10)]
     pub atol: f64,
     /// Commands: `KIND:V1,V2,…` (per joint, or one value for all), `JOINT=KIND:V`, or a
-    /// CSV file with header `time,KIND:JOINT,…` (held between rows). KIND: torque [N m],
+    /// CSV file with header `time,KIND:JOINT,…` (held between rows) or `time,q:JOINT,…`
+    /// with optional `qd:JOINT,…` (what `lagrange trajectory` writes: position targets
+    /// with velocity feed-forward, interpolated between rows). KIND: torque [N m],
     /// current \[A\], voltage \[V\], position \[rad\] (tracked by computed torque), velocity
     /// [rad/s]. Repeatable; default zero torque.
     #[arg(long = "command", value_name = "SPEC")]
