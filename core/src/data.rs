@@ -37,8 +37,6 @@ pub struct Data {
     pub bias: DVector<f64>,
     /// [kg m², kg m, kg] joint-space mass matrix D(q), full and symmetric: [`crate::crba`].
     pub mass_matrix: DMatrix<f64>,
-    /// Composite inertia of the subtree of body `i`, body frame: [`crate::crba`].
-    pub composite: Vec<SpatialInertia>,
     /// [rad/s² or m/s²] joint accelerations: [`crate::aba`].
     pub qdd: DVector<f64>,
     /// Articulated-body inertias (6 × 6, `[angular; linear]` to `[torque; force]`): [`crate::aba`].
@@ -61,14 +59,15 @@ pub struct Data {
     /// axes): [`crate::frame_jacobian_time_variation`].
     pub jacobian_dot: Matrix6xX<f64>,
     /// Motion-subspace columns in world axes (about the world origin), one per velocity
-    /// coordinate: [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
+    /// coordinate: [`crate::crba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub s_world: Vec<Motion>,
-    /// Composite inertias in world axes (about the world origin): [`crate::christoffel_symbols`].
+    /// Composite inertias of the subtrees in world axes (about the world origin):
+    /// [`crate::crba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub composite_world: Vec<SpatialInertia>,
     /// Rates Ṡ = v × S of the world-axis motion-subspace columns: [`crate::coriolis_matrix`].
     pub s_dot_world: Vec<Motion>,
     /// Subtree sums of the body-level Coriolis factors B(I, v), world axes: [`crate::coriolis_matrix`].
-    pub coriolis_composite: Vec<Matrix6<f64>>,
+    pub(crate) coriolis_composite: Vec<crate::algorithms::CoriolisFactor>,
     /// Christoffel symbols, `nv³` entries; read with [`Data::christoffel`]: [`crate::christoffel_symbols`].
     pub christoffel: Vec<f64>,
     /// [N m s/rad] the Christoffel-consistent Coriolis matrix C(q, q̇) of (5.24):
@@ -102,7 +101,6 @@ impl Data {
             gravity: DVector::zeros(nv),
             bias: DVector::zeros(nv),
             mass_matrix: DMatrix::zeros(nv, nv),
-            composite: vec![SpatialInertia::zero(); nb],
             qdd: DVector::zeros(nv),
             articulated: vec![Matrix6::zeros(); nb],
             articulated_bias: vec![Force::zero(); nb],
@@ -115,7 +113,7 @@ impl Data {
             s_world: vec![Motion::zero(); nv],
             composite_world: vec![SpatialInertia::zero(); nb],
             s_dot_world: vec![Motion::zero(); nv],
-            coriolis_composite: vec![Matrix6::zeros(); nb],
+            coriolis_composite: vec![Default::default(); nb],
             christoffel: vec![0.0; nv * nv * nv],
             coriolis: DMatrix::zeros(nv, nv),
             centroidal_map: Matrix6xX::zeros(nv),

@@ -1,5 +1,6 @@
-//! One call of each hot algorithm on the UR5 (6 joints) and the Baxter tree
-//! (19 joints): `cargo bench -p lagrange_tests --bench dynamics`.
+//! One call of each hot algorithm on the UR5 (6 joints), the Panda (9 joints, the
+//! fingers included) and the Baxter tree (19 joints):
+//! `cargo bench -p lagrange_tests --bench dynamics`.
 
 use std::path::PathBuf;
 
@@ -25,6 +26,7 @@ fn bench_model(c: &mut Criterion, name: &str, model: &Model) {
     group.bench_function("rnea", |b| b.iter(|| rnea(model, &mut data, &q, &qd, &qdd)[0]));
     group.bench_function("crba", |b| b.iter(|| crba(model, &mut data, &q)[(0, 0)]));
     group.bench_function("aba", |b| b.iter(|| aba(model, &mut data, &q, &qd, &qdd)[0]));
+    group.bench_function("bias", |b| b.iter(|| bias(model, &mut data, &q, &qd)[0]));
     group.bench_function("forward_kinematics", |b| b.iter(|| forward_kinematics(model, &mut data, &q)));
     group.bench_function("coriolis_matrix", |b| b.iter(|| coriolis_matrix(model, &mut data, &q, &qd)[(0, 0)]));
     group.finish();
@@ -32,6 +34,7 @@ fn bench_model(c: &mut Criterion, name: &str, model: &Model) {
 
 fn dynamics(c: &mut Criterion) {
     bench_model(c, "ur5", &load("ur5_robot.urdf"));
+    bench_model(c, "panda", &load("panda.urdf"));
     bench_model(c, "baxter", &load("baxter.urdf"));
 }
 

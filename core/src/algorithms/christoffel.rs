@@ -21,8 +21,16 @@ use crate::data::Data;
 use crate::model::Model;
 
 /// Prepares `data.s_world` (per velocity coordinate) and `data.composite_world`
-/// (per body) for configuration `q`.
+/// (per body, the subtree's composite inertia) for configuration `q`.
 pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
+    world_bodies(model, data, q);
+    accumulate_composites(model, data);
+}
+
+/// Forward kinematics for `q`, then each body's motion-subspace columns `data.s_world`
+/// and its own spatial inertia `data.composite_world[i]` in world axes, about the world
+/// origin (not yet summed over subtrees: see [`accumulate_composites`]).
+pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
     forward_kinematics(model, data, q);
     for i in 1..model.n_bodies() {
         let x = &data.x_world_body[i];
@@ -33,6 +41,11 @@ pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
         }
         data.composite_world[i] = model.inertia(i).transformed(x);
     }
+}
+
+/// Sums `data.composite_world` over subtrees, tip to root: in world axes a composite
+/// inertia is a plain sum, no transform needed.
+pub(crate) fn accumulate_composites(model: &Model, data: &mut Data) {
     for i in (1..model.n_bodies()).rev() {
         let p = model.parent(i);
         if p != 0 {

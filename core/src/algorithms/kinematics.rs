@@ -23,7 +23,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
 pub(crate) fn placement(model: &Model, q: &DVector<f64>, i: usize) -> Transform {
     let joint = model.joint(i);
     let iq = model.idx_q(i - 1);
-    joint.x_parent_joint * joint.joint_transform_of(&q.as_slice()[iq..iq + joint.kind.nq()])
+    joint.x_parent_body(&q.as_slice()[iq..iq + joint.kind.nq()])
 }
 
 /// The entries of body `i`'s joint in a joint vector (velocity, acceleration, torque).

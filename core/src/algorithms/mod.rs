@@ -19,6 +19,7 @@ pub use aba::{aba, aba_with_external};
 pub use center_of_mass::{center_of_mass, center_of_mass_jacobian};
 pub use centroidal::{CentroidalMomentum, centroidal_map, centroidal_momentum};
 pub use christoffel::christoffel_symbols;
+pub(crate) use coriolis::CoriolisFactor;
 pub use coriolis::coriolis_matrix;
 pub use crba::crba;
 pub use energy::{kinetic_energy, potential_energy};

@@ -142,6 +142,24 @@ impl Joint {
         }
     }
 
+    /// The pose of the moved body in the parent body at the joint's own `nq`
+    /// coordinates `q`: `x_parent_joint · x_placement_joint(q)`. One sine and cosine per
+    /// revolute joint; axis-aligned axes take [`Transform::rotated_about`]'s fast path.
+    #[inline]
+    pub fn x_parent_body(&self, q: &[f64]) -> Transform {
+        match self.kind {
+            JointKind::Revolute | JointKind::Continuous => {
+                let (s, c) = q[0].sin_cos();
+                self.x_parent_joint.rotated_about(&self.axis, s, c)
+            }
+            JointKind::Prismatic => {
+                let x = &self.x_parent_joint;
+                Transform::new(x.rotation, x.translation + x.rotation * (self.axis.into_inner() * q[0]))
+            }
+            JointKind::Spherical | JointKind::FreeFlyer => self.x_parent_joint * self.joint_transform_of(q),
+        }
+    }
+
     /// Column `c` of the motion subspace `S` (6 × nv) in the joint frame: the spatial
     /// velocity of the moved body per unit of velocity coordinate `c`. Constant in the
     /// body frame for every kind, so the joints' bias accelerations `Ṡ q̇` vanish.

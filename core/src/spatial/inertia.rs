@@ -52,17 +52,29 @@ impl SpatialInertia {
     }
 
     /// This inertia, given in `b`, re-expressed in `a` through `x_a_b`.
+    ///
+    /// With `R`, `t` the rotation and translation of `x_a_b` and `h' = R h`, the first
+    /// moment becomes `h' + m t` and the rotational inertia
+    /// `R Ī Rᵀ + (2 t·h' + m t·t) 𝟙 − h' tᵀ − t h'ᵀ − m t tᵀ` (*RBDA* eq. 2.66 with
+    /// `[a]× [b]×ᵀ = (a·b) 𝟙 − b aᵀ`): one rotation of a symmetric matrix and rank-one
+    /// terms, no 6 × 6 products.
+    #[inline]
     pub fn transformed(&self, x_a_b: &Transform) -> SpatialInertia {
-        let r = x_a_b.rotation;
+        let r = &x_a_b.rotation;
         let t = x_a_b.translation;
+        let m = self.mass;
         let h_rot = r * self.first_moment;
-        // I_a = R I_b Rᵀ shifted from b's origin to a's origin (RBDA eq. 2.66).
-        let shift = skew(&t) * skew(&h_rot).transpose() + skew(&(h_rot + t * self.mass)) * skew(&t).transpose();
-        SpatialInertia {
-            mass: self.mass,
-            first_moment: h_rot + t * self.mass,
-            inertia_origin: r * self.inertia_origin * r.transpose() + shift,
+        let rotated = rotate_symmetric(r, &self.inertia_origin);
+        let diagonal = 2.0 * t.dot(&h_rot) + m * t.norm_squared();
+        let mt = t * m;
+        let mut inertia_origin = rotated;
+        for c in 0..3 {
+            for row in 0..3 {
+                inertia_origin[(row, c)] -= h_rot[row] * t[c] + t[row] * h_rot[c] + t[row] * mt[c];
+            }
+            inertia_origin[(c, c)] += diagonal;
         }
+        SpatialInertia { mass: m, first_moment: h_rot + mt, inertia_origin }
     }
 
     /// The 6 × 6 matrix mapping `[angular; linear]` motion to `[torque; force]` momentum.
@@ -94,6 +106,16 @@ impl std::ops::AddAssign for SpatialInertia {
         self.first_moment += rhs.first_moment;
         self.inertia_origin += rhs.inertia_origin;
     }
+}
+
+/// `R A Rᵀ` for a symmetric `A`: the six distinct entries, mirrored.
+#[inline]
+fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
+    let ra = r * a;
+    let entry = |i: usize, j: usize| ra[(i, 0)] * r[(j, 0)] + ra[(i, 1)] * r[(j, 1)] + ra[(i, 2)] * r[(j, 2)];
+    let (xx, yy, zz) = (entry(0, 0), entry(1, 1), entry(2, 2));
+    let (xy, xz, yz) = (entry(0, 1), entry(0, 2), entry(1, 2));
+    Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
 }
 
 /// The parallel-axis term `m (pᵀp 𝟙 − p pᵀ)` of the chapter's (5.8) [kg m²].

@@ -59,6 +59,30 @@ impl Transform {
         }
     }
 
+    /// `self * rotation(axis, angle)` from the angle's sine and cosine, for a unit `axis`
+    /// in `b`: the pose of a frame turned about `axis` from `b`. An axis along ±x, ±y or
+    /// ±z (most URDF joints) mixes two columns of the rotation (12 products instead of 27
+    /// for the general Rodrigues matrix and the 3 × 3 product).
+    #[inline]
+    pub fn rotated_about(&self, axis: &Unit<Vector3<f64>>, sin: f64, cos: f64) -> Transform {
+        let r = &self.rotation;
+        let (r0, r1, r2) = (r.column(0).into_owned(), r.column(1).into_owned(), r.column(2).into_owned());
+        let k = axis.as_ref();
+        let rotation = if k.x == 0.0 && k.y == 0.0 {
+            let s = sin * k.z;
+            Matrix3::from_columns(&[r0 * cos + r1 * s, r1 * cos - r0 * s, r2])
+        } else if k.y == 0.0 && k.z == 0.0 {
+            let s = sin * k.x;
+            Matrix3::from_columns(&[r0, r1 * cos + r2 * s, r2 * cos - r1 * s])
+        } else if k.x == 0.0 && k.z == 0.0 {
+            let s = sin * k.y;
+            Matrix3::from_columns(&[r0 * cos - r2 * s, r1, r2 * cos + r0 * s])
+        } else {
+            r * rodrigues(k, sin, cos)
+        };
+        Transform { rotation, translation: self.translation }
+    }
+
     /// The inverse `x_b_a` of `x_a_b`.
     pub fn inverse(&self) -> Transform {
         let rt = self.rotation.transpose();
@@ -135,6 +159,24 @@ pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
 
+/// `cos 𝟙 + sin [k]× + (1 − cos) k kᵀ`, entry by entry, for a unit `k`.
+#[inline]
+fn rodrigues(k: &Vector3<f64>, s: f64, c: f64) -> Matrix3<f64> {
+    let t = 1.0 - c;
+    let (x, y, z) = (k.x, k.y, k.z);
+    Matrix3::new(
+        c + t * x * x,
+        t * x * y - s * z,
+        t * x * z + s * y,
+        t * x * y + s * z,
+        c + t * y * y,
+        t * y * z - s * x,
+        t * x * z - s * y,
+        t * y * z + s * x,
+        c + t * z * z,
+    )
+}
+
 /// Rodrigues' formula: the rotation by `angle` \[rad\] about the unit `axis`.
 pub fn axis_angle_matrix(axis: &Unit<Vector3<f64>>, angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
@@ -181,6 +223,20 @@ mod tests {
         assert!((back.to_vector() - m.to_vector()).norm() < 1e-14);
         let back = x.inverse_act_force(&x.act_force(&f));
         assert!((back.to_vector() - f.to_vector()).norm() < 1e-14);
+    }
+
+    #[test]
+    fn rotated_about_matches_the_product() {
+        let x = sample();
+        let general = Unit::new_normalize(Vector3::new(0.3, -0.5, 0.8));
+        let axes = [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis(), -Vector3::x_axis(), -Vector3::z_axis(), general];
+        for axis in axes {
+            let angle: f64 = 0.83;
+            let fast = x.rotated_about(&axis, angle.sin(), angle.cos());
+            let product = x * Transform::from_axis_angle(&axis, angle);
+            assert!((fast.rotation - product.rotation).norm() < 1e-14, "{axis:?}");
+            assert_eq!(fast.translation, product.translation);
+        }
     }
 
     #[test]
