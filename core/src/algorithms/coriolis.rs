@@ -108,7 +108,7 @@ pub fn coriolis_matrix<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>, 
             data.coriolis_composite[p] += b;
         }
     }
-    data.coriolis.fill(0.0);
+    data.coriolis.as_mut_slice().fill(0.0);
     for k in 1..n {
         let ic = &data.composite_world[k];
         let bc = &data.coriolis_composite[k];

@@ -22,7 +22,7 @@ use crate::model::Model;
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMatrix<f64> {
     prepare(model, data, q);
     // Joints on different branches do not couple: those entries stay zero.
-    data.mass_matrix.fill(0.0);
+    data.mass_matrix.as_mut_slice().fill(0.0);
     for i in (1..model.n_bodies()).rev() {
         let joint_i = model.joint(i);
         let composite = &data.composite_world[i];
