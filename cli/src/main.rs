@@ -1,5 +1,7 @@
 //! `lagrange`: inspect robot descriptions and evaluate their dynamics.
 
+mod bench;
+mod bench_states;
 mod check;
 mod command_spec;
 mod compare_plot;
@@ -211,6 +213,18 @@ enum Command {
         #[command(flatten)]
         load: source::LoadArgs,
     },
+    /// Time the hot algorithms (rnea, crba, aba, bias, coriolis_matrix, frame_jacobian
+    /// of the last body's frame) and one 1 ms simulation step per integrator: median ns
+    /// per call over seeded random states within the joint limits, as a table or
+    /// `--json`. Coupled joints are independent, as for `eval`.
+    Bench {
+        /// A URDF (or xacro), a Simscape Multibody XML, a `.robot.toml` or `builtin:NAME`.
+        model: PathBuf,
+        #[command(flatten)]
+        args: bench::BenchArgs,
+        #[command(flatten)]
+        load: source::LoadArgs,
+    },
 }
 
 /// `compare-rapier`: the scene of `--scene`, or the model comparison of MODEL (clap
@@ -256,6 +270,7 @@ fn main() -> ExitCode {
         Command::Identify { model, args, load } => identify::run(&model, &args, &load).map_err(|e| e.to_string()),
         Command::Ikine { model, args, load } => ikine::run(&model, &args, &load).map_err(|e| e.to_string()),
         Command::Trajectory { model, args, load } => path::run(&model, &args, &load).map_err(|e| e.to_string()),
+        Command::Bench { model, args, load } => bench::run(&model, &args, &load).map_err(|e| e.to_string()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,7 +4,8 @@ use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
-use lagrange::simulate::{Command, Integrator, SimState, Simulator};
+use lagrange::Model;
+use lagrange::simulate::{Command, Integrator, SimError, SimState, Simulator};
 use lagrange_cad::Description;
 use nalgebra::DVector;
 
@@ -26,6 +27,40 @@ pub enum IntegratorName {
     Dopri5,
 }
 
+/// Relative tolerance of dopri5 unless `--rtol` says otherwise.
+pub(crate) const DEFAULT_RTOL: f64 = 1e-8;
+/// Absolute tolerance of dopri5 unless `--atol` says otherwise.
+pub(crate) const DEFAULT_ATOL: f64 = 1e-10;
+
+impl IntegratorName {
+    /// The integrator of this name; `rtol` and `atol` are dopri5's tolerances.
+    pub(crate) fn integrator(self, rtol: f64, atol: f64) -> Integrator {
+        match self {
+            IntegratorName::Euler => Integrator::SemiImplicitEuler,
+            IntegratorName::Rk4 => Integrator::Rk4,
+            IntegratorName::Dopri5 => Integrator::DormandPrince { rtol, atol },
+        }
+    }
+}
+
+/// The simulator `simulate` steps (before a controller or scene): `friction` applied to
+/// `model`'s actuators (and to the source's joint friction with `--no-friction`), the
+/// joint stops enforced unless `no_limits`, zero torque commands; `bench` times it.
+pub(crate) fn simulator(
+    model: &Model,
+    friction: &FrictionArgs,
+    no_limits: bool,
+    integrator: Integrator,
+    dt: f64,
+) -> Result<Simulator, SimError> {
+    let mut model = friction.apply(model);
+    if no_limits {
+        model = model.with_limits_enforced(false);
+    }
+    let sim = Simulator::new(model, integrator, dt)?;
+    Ok(if friction.no_friction { sim.without_source_friction() } else { sim })
+}
+
 /// Options of `lagrange simulate`.
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -39,10 +74,10 @@ pub struct SimulateArgs {
     #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]
     pub integrator: IntegratorName,
     /// Relative tolerance of dopri5.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = DEFAULT_RTOL)]
     pub rtol: f64,
     /// Absolute tolerance of dopri5.
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = DEFAULT_ATOL)]
     pub atol: f64,
     /// Commands: `KIND:V1,V2,…` (per joint, or one value for all), `JOINT=KIND:V`, or a
     /// CSV file with header `time,KIND:JOINT,…` (held between rows). KIND: torque [N m],
@@ -128,23 +163,12 @@ pub fn run(model_path: &Path, args: &SimulateArgs, load: &LoadArgs) -> Result<()
     if loaded.model().nv() == 0 {
         return Err(SimulateError::NothingToMove { name: loaded.name.clone() });
     }
-    let mut model = args.friction.apply(loaded.model());
-    if args.no_limits {
-        model = model.with_limits_enforced(false);
-    }
-    let integrator = match args.integrator {
-        IntegratorName::Euler => Integrator::SemiImplicitEuler,
-        IntegratorName::Rk4 => Integrator::Rk4,
-        IntegratorName::Dopri5 => Integrator::DormandPrince { rtol: args.rtol, atol: args.atol },
-    };
-    let schedule = CommandSchedule::parse(&model, &args.commands)?;
-    let mut sim = Simulator::new(model, integrator, args.dt)?;
+    let integrator = args.integrator.integrator(args.rtol, args.atol);
+    let mut sim = simulator(loaded.model(), &args.friction, args.no_limits, integrator, args.dt)?;
+    let schedule = CommandSchedule::parse(sim.model(), &args.commands)?;
     if let Some((kp, kd)) = args.pd {
         let gains = vec![lagrange::simulate::Gains { kp, kd }; sim.model().nv()];
         sim.set_controller(lagrange::simulate::Controller::Pd, &gains)?;
-    }
-    if args.friction.no_friction {
-        sim = sim.without_source_friction();
     }
     let mut state = initial_state(&loaded, &args.initial)?;
     close_loops(&mut sim, &mut state)?;

@@ -1,0 +1,247 @@
+//! `lagrange bench`: nanoseconds per call of the hot algorithms and of one simulation
+//! step per integrator, over seeded random states within the joint limits.
+//!
+//! Each figure is the median of `--batches` timed batches after one untimed warm-up
+//! batch; a batch makes `--rounds` passes over the `--states` states, one call per
+//! state. `tests/benches/compare_pinocchio.sh` times Pinocchio the same way.
+
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Instant;
+
+use clap::Args;
+use lagrange::kinematics::default_frame;
+use lagrange::simulate::{SimError, SimState};
+use lagrange::{Data, Expressed};
+use serde::Serialize;
+
+use crate::bench_states::{self, States};
+use crate::friction_args::FrictionArgs;
+use crate::simulate::{self, IntegratorName};
+use crate::source::{self, LoadArgs};
+
+/// \[s\] the simulation step timed for each integrator (`simulate`'s default).
+const STEP_DT: f64 = 1e-3;
+
+/// Options of `lagrange bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Print the figures as JSON on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Timed batches; each figure is their median.
+    #[arg(long, default_value_t = 9, value_parser = clap::value_parser!(u32).range(1..))]
+    pub batches: u32,
+    /// Random states (within the joint limits) each batch goes through.
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u32).range(1..))]
+    pub states: u32,
+    /// Passes over the states per batch.
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..))]
+    pub rounds: u32,
+    /// Seed of the random states (ChaCha8).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    #[command(flatten)]
+    pub friction: FrictionArgs,
+}
+
+/// What went wrong in `bench`.
+#[derive(Debug, thiserror::Error)]
+pub enum BenchError {
+    /// The model did not load.
+    #[error(transparent)]
+    Source(#[from] source::SourceError),
+    /// The robot has no moving joint.
+    #[error("robot `{name}` has no moving joint: there is nothing to time (`lagrange inspect` shows its links)")]
+    NothingToMove {
+        /// The robot's name.
+        name: String,
+    },
+    /// The simulator refused the model or a state.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    /// Writing the JSON failed.
+    #[error("cannot write the output: {0}")]
+    Output(#[from] serde_json::Error),
+}
+
+/// The figures, as `--json` prints them: median nanoseconds per call.
+#[derive(Serialize)]
+struct Report {
+    model: String,
+    nq: usize,
+    nv: usize,
+    /// The frame of `jacobian_ns` (world axes, about the frame's origin).
+    frame: String,
+    /// Whether the binary was built without optimisations (figures meaningless).
+    debug_build: bool,
+    batches: u32,
+    states: u32,
+    rounds: u32,
+    /// Calls per batch: `states × rounds`.
+    calls_per_batch: u64,
+    seed: u64,
+    /// \[s\] the simulation step.
+    step_dt: f64,
+    rnea_ns: f64,
+    crba_ns: f64,
+    aba_ns: f64,
+    bias_ns: f64,
+    coriolis_ns: f64,
+    jacobian_ns: f64,
+    step_euler_ns: f64,
+    step_rk4_ns: f64,
+    step_dopri5_ns: f64,
+}
+
+/// Runs `lagrange bench`.
+pub fn run(model_path: &Path, args: &BenchArgs, load: &LoadArgs) -> Result<(), BenchError> {
+    if cfg!(debug_assertions) {
+        eprintln!(
+            "warning: this `lagrange` is a debug build; its timings say nothing (build with `cargo build --release`)"
+        );
+    }
+    // As `eval` loads it: coupled joints are independent unless asked (Pinocchio's contract).
+    let load = LoadArgs { mimic: Some(load.mimic.unwrap_or(source::Mimic::Independent)), ..load.clone() };
+    let loaded = source::load(model_path, &load)?;
+    for warning in loaded.warnings() {
+        eprintln!("warning: {warning}");
+    }
+    let model = args.friction.apply(loaded.model());
+    if model.nv() == 0 {
+        return Err(BenchError::NothingToMove { name: loaded.name.clone() });
+    }
+    let states = bench_states::draw(&model, args.states as usize, args.seed);
+    let timer = Timer { batches: args.batches, rounds: args.rounds, states: states.len() };
+    let frame = default_frame(&model);
+    let mut data = Data::new(&model);
+    let d = &mut data;
+    let m = &model;
+    let s = &states;
+    let rnea_ns = timer.median_ns(|i| black_box(lagrange::rnea(m, d, &s.q[i], &s.qd[i], &s.qdd[i])[0]));
+    let crba_ns = timer.median_ns(|i| black_box(lagrange::crba(m, d, &s.q[i])[(0, 0)]));
+    let aba_ns = timer.median_ns(|i| black_box(lagrange::aba(m, d, &s.q[i], &s.qd[i], &s.tau[i])[0]));
+    let bias_ns = timer.median_ns(|i| black_box(lagrange::bias(m, d, &s.q[i], &s.qd[i])[0]));
+    let coriolis_ns = timer.median_ns(|i| black_box(lagrange::coriolis_matrix(m, d, &s.q[i], &s.qd[i])[(0, 0)]));
+    let jacobian_ns = timer.median_ns(|i| {
+        lagrange::frame_jacobian(m, d, &s.q[i], frame, Expressed::World);
+        black_box(d.jacobian[(0, 0)])
+    });
+    let [step_euler_ns, step_rk4_ns, step_dopri5_ns] =
+        [IntegratorName::Euler, IntegratorName::Rk4, IntegratorName::Dopri5]
+            .map(|name| time_step(&loaded, args, name, &states, &timer));
+    let report = Report {
+        model: loaded.name.clone(),
+        nq: model.nq(),
+        nv: model.nv(),
+        frame: model.frames()[frame].name.clone(),
+        debug_build: cfg!(debug_assertions),
+        batches: args.batches,
+        states: args.states,
+        rounds: args.rounds,
+        calls_per_batch: u64::from(args.states) * u64::from(args.rounds),
+        seed: args.seed,
+        step_dt: STEP_DT,
+        rnea_ns,
+        crba_ns,
+        aba_ns,
+        bias_ns,
+        coriolis_ns,
+        jacobian_ns,
+        step_euler_ns: step_euler_ns?,
+        step_rk4_ns: step_rk4_ns?,
+        step_dopri5_ns: step_dopri5_ns?,
+    };
+    if args.json {
+        crate::eval::write_json(&report, false)?;
+    } else {
+        print_table(&report);
+    }
+    Ok(())
+}
+
+/// Median ns of one `simulate`-built step with integrator `name` (zero torque commands),
+/// each call starting from state `i` at rest time 0; dopri5 carries its step size
+/// over from the previous call, as a running simulation does.
+fn time_step(
+    loaded: &lagrange_cad::Description,
+    args: &BenchArgs,
+    name: IntegratorName,
+    states: &States,
+    timer: &Timer,
+) -> Result<f64, BenchError> {
+    let integrator = name.integrator(simulate::DEFAULT_RTOL, simulate::DEFAULT_ATOL);
+    // The friction switches were applied to the loaded model; `simulator` applies them again
+    // (idempotent) and drops the source's friction with --no-friction.
+    let mut sim = simulate::simulator(loaded.model(), &args.friction, false, integrator, STEP_DT)?;
+    let mut work = SimState::new(states.q[0].clone(), states.qd[0].clone());
+    // One untimed step per state first: a state the simulator refuses is an error, not a panic.
+    for i in 0..states.len() {
+        reset(&mut work, states, i);
+        sim.step(&mut work)?;
+    }
+    Ok(timer.median_ns(|i| {
+        reset(&mut work, states, i);
+        // Checked above for every state; a failure here would only skew the figure.
+        let _ = black_box(sim.step(&mut work));
+    }))
+}
+
+/// `work` at state `i`: time 0, no current, an empty ledger, allocation-free.
+fn reset(work: &mut SimState, states: &States, i: usize) {
+    work.time = 0.0;
+    work.q.copy_from(&states.q[i]);
+    work.qd.copy_from(&states.qd[i]);
+    work.current.fill(0.0);
+    work.energy = Default::default();
+}
+
+/// The batch setup: `batches` timed batches of `rounds` passes over `states` states.
+struct Timer {
+    batches: u32,
+    rounds: u32,
+    states: usize,
+}
+
+impl Timer {
+    /// \[ns\] the median time per call of `call(i)` (i the state) over the timed
+    /// batches, after one untimed warm-up batch.
+    fn median_ns<T>(&self, mut call: impl FnMut(usize) -> T) -> f64 {
+        let mut batch = || {
+            let start = Instant::now();
+            for _ in 0..self.rounds {
+                for i in 0..self.states {
+                    black_box(call(black_box(i)));
+                }
+            }
+            start.elapsed().as_secs_f64() * 1e9 / (f64::from(self.rounds) * self.states as f64)
+        };
+        batch();
+        let mut times: Vec<f64> = (0..self.batches).map(|_| batch()).collect();
+        times.sort_by(f64::total_cmp);
+        times[times.len() / 2]
+    }
+}
+
+fn print_table(r: &Report) {
+    println!(
+        "{} (nq {}, nv {}): median ns per call of {} batches of {} passes over {} random states (seed {})",
+        r.model, r.nq, r.nv, r.batches, r.rounds, r.states, r.seed
+    );
+    let jacobian = format!("frame_jacobian ({})", r.frame);
+    let euler = format!("step euler (dt {} s)", r.step_dt);
+    let rows = [
+        ("rnea", r.rnea_ns),
+        ("crba", r.crba_ns),
+        ("aba", r.aba_ns),
+        ("bias", r.bias_ns),
+        ("coriolis_matrix", r.coriolis_ns),
+        (jacobian.as_str(), r.jacobian_ns),
+        (euler.as_str(), r.step_euler_ns),
+        ("step rk4", r.step_rk4_ns),
+        ("step dopri5", r.step_dopri5_ns),
+    ];
+    for (name, ns) in rows {
+        println!("  {name:<40} {ns:>12.0} ns");
+    }
+}
