@@ -63,7 +63,7 @@ if [ ! -x "$BENCH" ] || [ "$SOURCE" -nt "$BENCH" ]; then
 else
   echo "up to date"
 fi
-if ldd "$BENCH" | grep -q pinocchio; then
+if ldd "$BENCH" | grep -q libpinocchio; then
   echo "error: $BENCH links a Pinocchio library; its algorithms must be compiled in" >&2
   exit 1
 fi
