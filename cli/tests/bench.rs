@@ -42,7 +42,10 @@ fn json_has_every_figure_positive() {
     }
     assert_eq!(json["model"], "panda");
     assert_eq!(json["nv"], 9, "the fingers' coupling is dropped, as for eval");
-    assert_eq!((json["batches"].as_u64(), json["states"].as_u64(), json["rounds"].as_u64()), (Some(1), Some(3), Some(1)));
+    assert_eq!(
+        (json["batches"].as_u64(), json["states"].as_u64(), json["rounds"].as_u64()),
+        (Some(1), Some(3), Some(1))
+    );
     assert_eq!(json["calls_per_batch"], 3);
     assert!(json["frame"].is_string());
     assert_eq!(json["debug_build"], cfg!(debug_assertions));
@@ -67,7 +70,9 @@ fn table_without_json() {
     let out = lagrange(&["bench", "builtin:puma560", "--batches", "1", "--states", "2", "--rounds", "1"], None);
     assert!(out.status.success(), "{}", text(&out.stderr));
     let table = text(&out.stdout);
-    for row in ["rnea", "crba", "aba", "bias", "coriolis_matrix", "frame_jacobian", "step euler", "step rk4", "step dopri5"] {
+    for row in
+        ["rnea", "crba", "aba", "bias", "coriolis_matrix", "frame_jacobian", "step euler", "step rk4", "step dopri5"]
+    {
         assert!(table.contains(row), "{table}");
     }
 }
