@@ -93,7 +93,8 @@ pub(crate) fn draw_loops(
     for (root, global) in &roots {
         let Ok(sim) = robots.get(root.robot) else { continue };
         for (l, (a, b)) in sim.model().loops().iter().zip(sim.loop_frames()) {
-            let (p_a, p_b) = (global.transform_point(vec3(&a.translation)), global.transform_point(vec3(&b.translation)));
+            let (p_a, p_b) =
+                (global.transform_point(vec3(&a.translation)), global.transform_point(vec3(&b.translation)));
             gizmos.sphere(Isometry3d::from_translation(p_b), CLOSURE, color);
             if !matches!(l.kind(), lagrange::LoopKind::Spherical | lagrange::LoopKind::Weld) {
                 let axis = vec3(&(a.rotation * l.axis.into_inner()));

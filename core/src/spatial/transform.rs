@@ -229,7 +229,8 @@ mod tests {
     fn rotated_about_matches_the_product() {
         let x = sample();
         let general = Unit::new_normalize(Vector3::new(0.3, -0.5, 0.8));
-        let axes = [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis(), -Vector3::x_axis(), -Vector3::z_axis(), general];
+        let axes =
+            [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis(), -Vector3::x_axis(), -Vector3::z_axis(), general];
         for axis in axes {
             let angle: f64 = 0.83;
             let fast = x.rotated_about(&axis, angle.sin(), angle.cos());

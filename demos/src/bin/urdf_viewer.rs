@@ -398,6 +398,7 @@ fn notes(switches: Res<Switches>, gizmos: Res<LagrangeGizmos>, geometry: Res<Geo
     ];
     panel.keys = vec![
         DRIVE_KEYS.to_owned(),
-        "G: gravity on/off   M: joints free/held   F C A T L: frames, centres of mass, axes, torques, loop closures".to_owned(),
+        "G: gravity on/off   M: joints free/held   F C A T L: frames, centres of mass, axes, torques, loop closures"
+            .to_owned(),
     ];
 }
