@@ -13,9 +13,10 @@
 //! for a locked orientation, `log(R_Aᵀ R_B)`. A coupling `q_f = m q_l + o` is the row
 //! `q̇_f − m q̇_l` with residual `q_f − m q_l − o` and no drift.
 
-use nalgebra::{DVector, Matrix3, Rotation3, Vector3};
+use nalgebra::{DVector, Vector3};
 
 use crate::data::Data;
+use crate::kinematics::rotation_log;
 use crate::model::{Components, LoopClosure, Model};
 use crate::spatial::{Motion, Transform};
 use crate::{forward_kinematics, forward_kinematics_motion};
@@ -57,23 +58,6 @@ fn select_motion(l: &LoopClosure, m: &Motion, out: &mut [f64], row: usize) -> us
 fn frame_c(data: &Data, l: &LoopClosure) -> (Transform, Transform) {
     let (a, b) = loop_frames(data, l);
     (Transform::new(a.rotation, b.translation), b)
-}
-
-/// [rad] log(R) as a rotation vector, accurate near the identity (where a closure's
-/// locked orientation lives; nalgebra's `scaled_axis` goes through `acos` of the
-/// trace and loses half the digits there).
-fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {
-    // sin θ times the axis, and cos θ.
-    let sin_axis = 0.5 * Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
-    let (sin, cos) = (sin_axis.norm(), 0.5 * (r.trace() - 1.0));
-    if cos < 0.0 {
-        // Beyond a quarter turn: far off the manifold, where precision matters less.
-        return Rotation3::from_matrix_unchecked(*r).scaled_axis();
-    }
-    let theta = sin.atan2(cos);
-    // θ / sin θ → 1 + θ²/6 as θ → 0.
-    let factor = if sin < 1e-8 { 1.0 + theta * theta / 6.0 } else { theta / sin };
-    sin_axis * factor
 }
 
 /// [m or rad] the residual e(q) of every row (zero on the constraint manifold),
