@@ -2,7 +2,8 @@
 //! form's eight configurations reproduce the pose to 1e-12 and are distinct; the
 //! numerical solver reaches random reachable poses (FK of random q within the limits)
 //! to 1e-10 m and rad within the limits, in pose and position-only mode, and refuses
-//! an unreachable pose with the remaining error; jtraj meets its boundary conditions.
+//! an unreachable pose with the remaining error, and solves at least 99.5 % of 1000 random
+//! reachable poses (the failures printed); jtraj meets its boundary conditions.
 
 use std::f64::consts::PI;
 
@@ -98,6 +99,31 @@ fn numerical_ik_reaches_random_poses_within_the_limits() {
         assert!(dp.norm() < 1e-10 && dr.norm() < 1e-10, "{:e} m, {:e} rad", dp.norm(), dr.norm());
         assert!(within_limits(&model, &solution.q, 0.0), "{}", solution.q);
     }
+}
+
+#[test]
+fn numerical_ik_solves_at_least_995_of_1000_random_reachable_poses() {
+    let (model, frame) = puma();
+    let mut data = Data::new(&model);
+    let mut rng = ChaCha8Rng::seed_from_u64(1000);
+    let options = IkOptions::default();
+    let mut failures = Vec::new();
+    for k in 0..1000 {
+        let target = fk(&model, frame, &random_q(&model, &mut rng));
+        match inverse_kinematics(&model, &mut data, frame, &target, &DVector::zeros(6), &options) {
+            Ok(solution) => {
+                let (dp, dr) = pose_error(&target, &fk(&model, frame, &solution.q));
+                assert!(dp.norm() < 1e-10 && dr.norm() < 1e-10, "pose {k}: {:e} m, {:e} rad", dp.norm(), dr.norm());
+                assert!(within_limits(&model, &solution.q, 0.0), "pose {k}: {}", solution.q);
+            }
+            Err(error) => failures.push(format!("pose {k}: {error}")),
+        }
+    }
+    println!("numerical IK: {} of 1000 random reachable Puma 560 poses not solved", failures.len());
+    for failure in &failures {
+        println!("  {failure}");
+    }
+    assert!(failures.len() <= 5, "{} failures:\n{}", failures.len(), failures.join("\n"));
 }
 
 #[test]
