@@ -2,6 +2,8 @@
 //! perturbed models, the base parameters of the RR arm of example 5.4 against the
 //! chapter's (5.41)–(5.42), and identification from noise-free and noisy torques.
 
+mod common;
+
 use lagrange::actuator::{Coulomb, Stribeck};
 use lagrange::identification::{
     BaseParameters, ExcitationOptions, FourierTrajectory, StandardParameters, derivative, excite, inconsistencies,
@@ -69,7 +71,9 @@ fn relative(got: &DVector<f64>, want: &DVector<f64>) -> f64 {
 #[test]
 fn regressor_times_the_models_parameters_is_rnea_plus_friction() {
     let mut rng = ChaCha8Rng::seed_from_u64(1);
-    for model in models() {
+    // The built-ins, then seeded random trees of 1–30 revolute and prismatic joints.
+    let random_trees = common::SIZES.iter().enumerate().map(|(s, &n)| common::random_tree(s as u64 + 1, n));
+    for model in models().into_iter().chain(random_trees) {
         let parameters = StandardParameters::new(&model, true);
         let theta = parameters.values(&model);
         let mut data = Data::new(&model);
