@@ -1,8 +1,8 @@
 //! The full validation against rapier3d (1 s trajectories from the default pose under
 //! gravity and under unit-acceleration torques, steps 1/240 s to 1/7680 s, q̈ at rest
 //! at dt = 1e-4 s and in motion at dt = 1e-2 … 1e-5 s): every built-in robot, the
-//! bundled UR5 and the importable CAD sample URDFs pass every fixed tolerance, and the
-//! figures table the README quotes is printed.
+//! bundled UR5 and the importable CAD sample URDFs pass every fixed tolerance but the
+//! named [`EXPECTED_FAILURES`], and the figures table the README quotes is printed.
 //!
 //! The study takes seconds in a release build and many minutes in a debug one, so a
 //! debug build says loudly that it skipped it and passes; CI runs
@@ -13,7 +13,15 @@ mod rapier_models;
 
 use std::time::Instant;
 
-use lagrange_rapier::compare::{Validation, step_label, validate};
+use lagrange_rapier::compare::{MIN_CONVERGENCE_ORDER, Validation, step_label, validate};
+
+/// The models whose full study fails on purpose, each with why: named expected
+/// failures, never looser bounds. The four-bar's q̈ at rest and in motion and its
+/// order pass; rapier's one-substep impulse closure lags the loop by a step, so its
+/// trajectory error is 3.6 × our Euler's, above the bound of 3 (the figures are pinned
+/// by `rapier/tests/loops.rs`, the README's "Closed loops against rapier").
+const EXPECTED_FAILURES: &[(&str, &str)] =
+    &[("builtin:four_bar", "rapier's impulse closure lags one step: trajectory error ratio above 3")];
 
 #[test]
 fn every_model_passes_the_full_validation() {
@@ -29,7 +37,10 @@ fn every_model_passes_the_full_validation() {
     let mut rows = Vec::new();
     for case in rapier_models::cases() {
         let v = validate(&case.model, &case.options(), &mut |_, _| {}).unwrap_or_else(|e| panic!("{}: {e}", case.name));
-        if !v.passed {
+        if let Some((_, why)) = EXPECTED_FAILURES.iter().find(|(name, _)| *name == case.name) {
+            assert_fails_on_trajectories_only(&case.name, &v);
+            lagrange_test_support::expected_failure(&format!("{}: {why}", case.name));
+        } else if !v.passed {
             failures.push(format!("{}: {}", case.name, serde_json::to_string(&verdicts(&v)).unwrap_or_default()));
         }
         rows.push(row(&case.name, &v));
@@ -51,6 +62,14 @@ fn every_model_passes_the_full_validation() {
     }
     println!("\n{} models in {:.1} s", rows.len(), start.elapsed().as_secs_f64());
     assert!(failures.is_empty(), "not within tolerance:\n{}", failures.join("\n"));
+}
+
+/// An expected failure fails the trajectory check and nothing else.
+fn assert_fails_on_trajectories_only(name: &str, v: &Validation) {
+    assert!(!v.passed, "{name} is expected to fail but passes: remove it from EXPECTED_FAILURES");
+    assert!(v.at_rest.passed && v.qdd_in_motion_passed, "{name}: {}", verdicts(v));
+    assert!(v.convergence_order >= MIN_CONVERGENCE_ORDER, "{name}: {}", verdicts(v));
+    assert!(v.runs.iter().any(|r| !r.trajectory.passed), "{name}: {}", verdicts(v));
 }
 
 /// One markdown row of the figures table, and the smallest step's label.
