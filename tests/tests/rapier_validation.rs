@@ -4,10 +4,9 @@
 //! bundled UR5 and the importable CAD sample URDFs pass every fixed tolerance but the
 //! named [`EXPECTED_FAILURES`], and the figures table the README quotes is printed.
 //!
-//! The study takes seconds in a release build and many minutes in a debug one, so a
-//! debug build says loudly that it skipped it and passes; CI runs
-//! `cargo test --release -p lagrange_tests --test rapier_validation -- --nocapture`.
-//! The debug suite has the short study of `rapier_agreement.rs`.
+//! It runs in every `cargo test` (about 70 s in the dev profile, whose dependencies
+//! are optimised; 43 s in release); `-- --nocapture` shows the table. The short study
+//! of `rapier_agreement.rs` is the quick check while working on the comparison.
 
 mod rapier_models;
 
@@ -25,13 +24,6 @@ const EXPECTED_FAILURES: &[(&str, &str)] =
 
 #[test]
 fn every_model_passes_the_full_validation() {
-    if cfg!(debug_assertions) {
-        lagrange_test_support::skip(
-            "the full rapier validation runs in release builds only (minutes in debug); run: \
-             cargo test --release -p lagrange_tests --test rapier_validation -- --nocapture",
-        );
-        return;
-    }
     let start = Instant::now();
     let mut failures = Vec::new();
     let mut rows = Vec::new();
