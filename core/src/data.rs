@@ -22,10 +22,16 @@ pub struct Data {
     /// [`crate::forward_kinematics_motion`], [`crate::rnea`], [`crate::aba`]
     /// (world axes, about the world origin, after [`crate::coriolis_matrix`]).
     pub v: Vec<Motion>,
+    /// [rad/s, m/s] spatial velocity of body `i` in world axes, about the world origin:
+    /// [`crate::aba`].
+    pub v_world: Vec<Motion>,
     /// [rad/s², m/s²] spatial acceleration of body `i`, body frame. Gravity-free after
     /// [`crate::forward_kinematics_motion`]; includes the fictitious base acceleration
-    /// −g after [`crate::rnea`] and [`crate::aba`].
+    /// −g after [`crate::rnea`].
     pub a: Vec<Motion>,
+    /// [rad/s², m/s²] spatial acceleration of body `i` in world axes, about the world
+    /// origin, including the fictitious base acceleration −g: [`crate::aba`].
+    pub a_world: Vec<Motion>,
     /// [N, N m] the wrench that joint `i` transmits from the parent onto body `i`,
     /// body frame: [`crate::rnea`] (the chapter's f_i, τ_i of 5.5).
     pub f: Vec<Force>,
@@ -39,15 +45,16 @@ pub struct Data {
     pub mass_matrix: DMatrix<f64>,
     /// [rad/s² or m/s²] joint accelerations: [`crate::aba`].
     pub qdd: DVector<f64>,
-    /// Articulated-body inertias (6 × 6, `[angular; linear]` to `[torque; force]`): [`crate::aba`].
+    /// Articulated-body inertias (6 × 6, `[angular; linear]` to `[torque; force]`, world
+    /// axes about the world origin): [`crate::aba`].
     pub articulated: Vec<Matrix6<f64>>,
-    /// Articulated bias forces, body frame: [`crate::aba`].
+    /// Articulated bias forces, world axes about the world origin: [`crate::aba`].
     pub articulated_bias: Vec<Force>,
     /// ABA's `U = IA S` per body: [`crate::aba`].
     pub(crate) aba_u: Vec<Vector6<f64>>,
     /// ABA's `D = Sᵀ U` and `u = τ − Sᵀ pA` per body: [`crate::aba`].
     pub(crate) aba_d_u: Vec<(f64, f64)>,
-    /// ABA's velocity-product acceleration `c = v × S q̇` per body: [`crate::aba`].
+    /// ABA's velocity-product acceleration `c = v × S q̇` per body, world axes: [`crate::aba`].
     pub(crate) aba_c: Vec<Motion>,
     /// ABA's `U = IA S`, `D⁻¹` and `u = τ − Sᵀ pA` of spherical and free-flyer joints
     /// (their first `nv` columns and entries): [`crate::aba`].
@@ -59,8 +66,11 @@ pub struct Data {
     /// axes): [`crate::frame_jacobian_time_variation`].
     pub jacobian_dot: Matrix6xX<f64>,
     /// Motion-subspace columns in world axes (about the world origin), one per velocity
-    /// coordinate: [`crate::crba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
+    /// coordinate: [`crate::crba`], [`crate::aba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub s_world: Vec<Motion>,
+    /// [N s, N m s] the momentum Iᶜ S of each velocity coordinate's column moving its
+    /// body's subtree, world axes: [`crate::crba`].
+    pub(crate) composite_force: Vec<Force>,
     /// Composite inertias of the subtrees in world axes (about the world origin):
     /// [`crate::crba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub composite_world: Vec<SpatialInertia>,
@@ -95,7 +105,9 @@ impl Data {
             x_world_body: vec![Transform::identity(); nb],
             x_world_frame: vec![Transform::identity(); model.frames().len()],
             v: vec![Motion::zero(); nb],
+            v_world: vec![Motion::zero(); nb],
             a: vec![Motion::zero(); nb],
+            a_world: vec![Motion::zero(); nb],
             f: vec![Force::zero(); nb],
             tau: DVector::zeros(nv),
             gravity: DVector::zeros(nv),
@@ -111,6 +123,7 @@ impl Data {
             jacobian: Matrix6xX::zeros(nv),
             jacobian_dot: Matrix6xX::zeros(nv),
             s_world: vec![Motion::zero(); nv],
+            composite_force: vec![Force::zero(); nv],
             composite_world: vec![SpatialInertia::zero(); nb],
             s_dot_world: vec![Motion::zero(); nv],
             coriolis_composite: vec![Default::default(); nb],

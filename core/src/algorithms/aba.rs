@@ -1,5 +1,11 @@
 //! The articulated-body algorithm for forward dynamics q̈ = D⁻¹(τ − C q̇ − φ)
-//! (Featherstone, *RBDA* §7.3, table 7.1).
+//! (Featherstone, *RBDA* §7.3, table 7.1), in world axes as Pinocchio does it.
+//!
+//! Every spatial quantity is expressed in world axes about the world origin: the
+//! motion-subspace columns, velocities, the bodies' inertias (10 parameters, turned into
+//! 6 × 6 articulated inertias once) and the articulated bias forces. In one frame a
+//! child's articulated inertia and bias are added to its parent's as they are: no 6 × 6
+//! transform walks up the tree, only a rank-one update per joint.
 
 use nalgebra::DVector;
 
@@ -50,85 +56,113 @@ fn forward<'a>(
     check::joint_vector(model, tau, "tau");
     let n = model.n_bodies();
     data.v[0] = Motion::zero();
-    // Pass 1: kinematics, velocity-product accelerations, rigid-body bias forces.
+    data.v_world[0] = Motion::zero();
+    // Pass 1, root to tip: poses, velocities (body frame and world), the world
+    // motion-subspace columns, velocity-product accelerations c = v × S q̇ and the
+    // rigid-body inertias and bias forces, all in world axes.
     for i in 1..n {
         let joint = model.joint(i);
+        let parent = model.parent(i);
         let x = placement(model, q, i);
+        let x_world = data.x_world_body[parent] * x;
         data.x_parent_body[i] = x;
-        data.x_world_body[i] = data.x_world_body[model.parent(i)] * x;
-        let v_joint = joint.motion_of(&qd.as_slice()[block(model, i)]);
-        let v = x.inverse_act_motion(&data.v[model.parent(i)]) + v_joint;
-        let inertia = model.inertia(i);
-        data.v[i] = v;
-        data.aba_c[i] = v.cross(&v_joint);
+        data.x_world_body[i] = x_world;
+        let range = block(model, i);
+        let rates = &qd.as_slice()[range.clone()];
+        let v_joint = joint.motion_of(rates);
+        data.v[i] = x.inverse_act_motion(&data.v[parent]) + v_joint;
+        let v_joint_world = if joint.kind.is_scalar() {
+            let s = x_world.act_motion(&joint.motion_subspace());
+            data.s_world[range.start] = s;
+            s.scale(rates[0])
+        } else {
+            for (c, column) in range.clone().enumerate() {
+                data.s_world[column] = x_world.act_motion(&joint.subspace_column(c));
+            }
+            x_world.act_motion(&v_joint)
+        };
+        let v = data.v_world[parent] + v_joint_world;
+        data.v_world[i] = v;
+        data.aba_c[i] = v.cross(&v_joint_world);
+        let inertia = model.inertia(i).transformed(&x_world);
         data.articulated[i] = inertia.to_matrix();
         let mut pa = v.cross_force(&inertia.mul_motion(&v));
         if let Some(f_ext) = f_ext {
-            pa -= f_ext[i];
+            pa -= x_world.act_force(&f_ext[i]);
         }
         data.articulated_bias[i] = pa;
     }
-    // Pass 2: articulated inertias and bias forces, tip to root.
+    // Pass 2, tip to root: articulated inertias and bias forces. In world axes the
+    // parent receives IA − U D⁻¹ Uᵀ and pA + (IA − U D⁻¹ Uᵀ) c + U D⁻¹ u as they are.
     for i in (1..n).rev() {
         let joint = model.joint(i);
+        let range = block(model, i);
         let ia = data.articulated[i];
         let pa = data.articulated_bias[i].to_vector();
-        // The inertia and bias handed to the parent: IA − U D⁻¹ Uᵀ, pA + IAᵃ c + U D⁻¹ u.
-        let (ia_reduced, transmitted) = if joint.kind.is_scalar() {
-            let s = joint.motion_subspace().to_vector();
+        let c = data.aba_c[i].to_vector();
+        let p = model.parent(i);
+        if joint.kind.is_scalar() {
+            let s = data.s_world[range.start].to_vector();
             let u_vec = ia * s;
             let d = s.dot(&u_vec) + joint.actuator.armature();
-            let u = tau[model.idx_v(i - 1)] - s.dot(&pa);
+            let u = tau[range.start] - s.dot(&pa);
             data.aba_u[i] = u_vec;
             data.aba_d_u[i] = (d, u);
-            (ia - u_vec * u_vec.transpose() / d, u_vec * (u / d))
+            if p != 0 {
+                let transmitted = pa + ia * c + u_vec * ((u - u_vec.dot(&c)) / d);
+                data.articulated[p] += ia;
+                data.articulated[p].ger(-1.0 / d, &u_vec, &u_vec, 1.0);
+                data.articulated_bias[p] += Force::from_vector(&transmitted);
+            }
         } else {
-            let (u_mat, d_inv, u) = multi_dof_terms(joint, &ia, &pa, &tau.as_slice()[block(model, i)]);
+            let (u_mat, d_inv, u) = multi_dof_terms(&data.s_world[range.clone()], &ia, &pa, &tau.as_slice()[range]);
             data.aba_multi[i] = (u_mat, d_inv, u);
-            (ia - u_mat * d_inv * u_mat.transpose(), u_mat * (d_inv * u))
-        };
-        let p = model.parent(i);
-        if p != 0 {
-            let pa = pa + ia_reduced * data.aba_c[i].to_vector() + transmitted;
-            let x = &data.x_parent_body[i];
-            data.articulated[p] += x.act_articulated_inertia(&ia_reduced);
-            data.articulated_bias[p] += x.act_force(&Force::from_vector(&pa));
+            if p != 0 {
+                let ia_reduced = ia - u_mat * d_inv * u_mat.transpose();
+                let transmitted = pa + ia_reduced * c + u_mat * (d_inv * u);
+                data.articulated[p] += ia_reduced;
+                data.articulated_bias[p] += Force::from_vector(&transmitted);
+            }
         }
     }
-    // Pass 3: accelerations, root to tip; gravity as a base acceleration.
-    data.a[0] = Motion::new(nalgebra::Vector3::zeros(), -model.gravity());
+    // Pass 3, root to tip: accelerations in world axes; gravity as a base acceleration.
+    data.a_world[0] = Motion::new(nalgebra::Vector3::zeros(), -model.gravity());
     for i in 1..n {
         let joint = model.joint(i);
-        let a_prime = data.x_parent_body[i].inverse_act_motion(&data.a[model.parent(i)]) + data.aba_c[i];
+        let a_prime = data.a_world[model.parent(i)] + data.aba_c[i];
         let range = block(model, i);
         if joint.kind.is_scalar() {
             let (d, u) = data.aba_d_u[i];
             let qdd = (u - data.aba_u[i].dot(&a_prime.to_vector())) / d;
             data.qdd[range.start] = qdd;
-            data.a[i] = a_prime + joint.motion_subspace().scale(qdd);
+            data.a_world[i] = a_prime + data.s_world[range.start].scale(qdd);
         } else {
             let (u_mat, d_inv, u) = &data.aba_multi[i];
             let qdd = d_inv * (u - u_mat.transpose() * a_prime.to_vector());
-            let nv = joint.kind.nv();
-            data.qdd.as_mut_slice()[range].copy_from_slice(&qdd.as_slice()[..nv]);
-            data.a[i] = a_prime + joint.motion_of(qdd.as_slice());
+            let mut a = a_prime;
+            for (c, column) in range.clone().enumerate() {
+                a = a + data.s_world[column].scale(qdd[c]);
+            }
+            data.a_world[i] = a;
+            data.qdd.as_mut_slice()[range.clone()].copy_from_slice(&qdd.as_slice()[..range.len()]);
         }
     }
     &data.qdd
 }
 
 /// `U = IA S`, `D⁻¹ = (Sᵀ IA S)⁻¹` and `u = τ − Sᵀ pA` of a spherical or free-flyer
-/// joint, padded to 6 × 6 and 6 entries (the first `nv` are the joint's).
+/// joint with world motion-subspace columns `columns`, padded to 6 × 6 and 6 entries
+/// (the first `columns.len()` are the joint's).
 fn multi_dof_terms(
-    joint: &crate::model::Joint,
+    columns: &[Motion],
     ia: &Matrix6<f64>,
     pa: &Vector6<f64>,
     tau: &[f64],
 ) -> (Matrix6<f64>, Matrix6<f64>, Vector6<f64>) {
-    let nv = joint.kind.nv();
+    let nv = columns.len();
     let mut s = Matrix6::zeros();
-    for c in 0..nv {
-        s.set_column(c, &joint.subspace_column(c).to_vector());
+    for (c, column) in columns.iter().enumerate() {
+        s.set_column(c, &column.to_vector());
     }
     let u_mat = ia * s;
     let d = s.transpose() * u_mat;

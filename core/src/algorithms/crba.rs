@@ -4,9 +4,11 @@
 //! Every quantity is expressed in world axes about the world origin: the joints'
 //! motion-subspace columns Sⱼ (rad/s or m/s per unit rate) and the composite inertias
 //! Iᶜᵢ of the subtrees (10 parameters each: mass, first moment, symmetric 3 × 3). In one
-//! frame a composite is a plain sum of its bodies, and D[j, i] = Sⱼ · (Iᶜᵢ Sᵢ) for every
-//! ancestor j ⪯ i: one force F = Iᶜᵢ Sᵢ per column and one 6-vector dot product per
-//! entry, no 6 × 6 matrices and no transform walked up the tree.
+//! frame a composite is a plain sum of its bodies, and D[k, j] = Sⱼ · (Iᶜₖ Sₖ) for every
+//! coordinate k of joint j's subtree: one force Fₖ = Iᶜₖ Sₖ per column and one 6-vector
+//! dot product per entry, no 6 × 6 matrices and no transform walked up the tree. Bodies
+//! are numbered depth first, so a subtree's coordinates are contiguous and column j's
+//! entries below the diagonal are one contiguous run; the upper triangle is mirrored.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -23,19 +25,19 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
     prepare(model, data, q);
     // Joints on different branches do not couple: those entries stay zero.
     data.mass_matrix.as_mut_slice().fill(0.0);
+    let nv = model.nv();
     for i in (1..model.n_bodies()).rev() {
         let joint_i = model.joint(i);
-        let composite = &data.composite_world[i];
-        for ci in block(model, i) {
-            let f = composite.mul_motion(&data.s_world[ci]);
-            let mut j = i;
-            while j != 0 {
-                for cj in block(model, j) {
-                    let value = data.s_world[cj].dot(&f);
-                    data.mass_matrix[(ci, cj)] = value;
-                    data.mass_matrix[(cj, ci)] = value;
-                }
-                j = model.parent(j);
+        let columns = block(model, i);
+        let subtree_end = model.subtree_end_v(i);
+        for c in columns.clone() {
+            data.composite_force[c] = data.composite_world[i].mul_motion(&data.s_world[c]);
+        }
+        for c in columns {
+            let s = &data.s_world[c];
+            let column = &mut data.mass_matrix.as_mut_slice()[c * nv..(c + 1) * nv];
+            for (entry, f) in column[c..subtree_end].iter_mut().zip(&data.composite_force[c..subtree_end]) {
+                *entry = s.dot(f);
             }
         }
         if joint_i.kind.is_scalar() {
@@ -43,5 +45,6 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
             data.mass_matrix[(v, v)] += joint_i.actuator.armature();
         }
     }
+    data.mass_matrix.fill_upper_triangle_with_lower_triangle();
     &data.mass_matrix
 }

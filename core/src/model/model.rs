@@ -230,6 +230,15 @@ impl Model {
         self.subtree_end[i]
     }
 
+    /// One past the last velocity coordinate of the subtree rooted at body `i` (`i ≥ 1`):
+    /// depth-first numbering makes the subtree's coordinates `idx_v(i - 1) ..
+    /// subtree_end_v(i)`.
+    #[inline]
+    pub fn subtree_end_v(&self, i: usize) -> usize {
+        let end = self.subtree_end[i];
+        if end < self.parents.len() { self.idx_v[end - 1] } else { self.nv() }
+    }
+
     /// The joint that moves body `i` (`1 ≤ i ≤ nv`).
     #[inline]
     pub fn joint(&self, i: usize) -> &Joint {

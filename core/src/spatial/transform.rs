@@ -1,6 +1,6 @@
 //! Rigid transforms between frames, stored as (rotation, translation).
 
-use nalgebra::{Matrix3, Matrix6, Rotation3, Unit, Vector3};
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
 use super::{Force, Motion};
 
@@ -126,25 +126,6 @@ impl Transform {
             torque: self.rotation.tr_mul(&(f_a.torque - self.translation.cross(&f_a.force))),
         }
     }
-
-    /// The 6 × 6 matrix that maps a force `[torque; force]` in `b` to one in `a`
-    /// (Featherstone's `X*`), used only for articulated inertias.
-    pub fn force_matrix(&self) -> Matrix6<f64> {
-        let r = self.rotation;
-        let tr = skew(&self.translation) * r;
-        let mut m = Matrix6::zeros();
-        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-        m.fixed_view_mut::<3, 3>(0, 3).copy_from(&tr);
-        m.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
-        m
-    }
-
-    /// An articulated inertia (a symmetric 6 × 6 map from `[angular; linear]` motion to
-    /// `[torque; force]`) given in `b`, re-expressed in `a`: `X* · ia · X*ᵀ`.
-    pub fn act_articulated_inertia(&self, ia_b: &Matrix6<f64>) -> Matrix6<f64> {
-        let x = self.force_matrix();
-        x * ia_b * x.transpose()
-    }
 }
 
 impl std::ops::Mul for Transform {
@@ -238,13 +219,5 @@ mod tests {
             assert!((fast.rotation - product.rotation).norm() < 1e-14, "{axis:?}");
             assert_eq!(fast.translation, product.translation);
         }
-    }
-
-    #[test]
-    fn force_matrix_matches_act_force() {
-        let x = sample();
-        let f = Force::new(Vector3::new(3.0, -1.0, 2.0), Vector3::new(-0.7, 0.4, 0.9));
-        let via_matrix = x.force_matrix() * f.to_vector();
-        assert!((via_matrix - x.act_force(&f).to_vector()).norm() < 1e-13);
     }
 }
