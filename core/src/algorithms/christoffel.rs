@@ -16,7 +16,8 @@
 
 use nalgebra::DVector;
 
-use super::kinematics::forward_kinematics;
+use super::check;
+use super::kinematics::placement;
 use crate::data::Data;
 use crate::model::Model;
 
@@ -27,19 +28,23 @@ pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
     accumulate_composites(model, data);
 }
 
-/// Forward kinematics for `q`, then each body's motion-subspace columns `data.s_world`
-/// and its own spatial inertia `data.composite_world[i]` in world axes, about the world
-/// origin (not yet summed over subtrees: see [`accumulate_composites`]).
+/// Forward kinematics for `q` and, in the same pass, each body's motion-subspace
+/// columns `data.s_world` and its own spatial inertia `data.composite_world[i]` in world
+/// axes, about the world origin (not yet summed over subtrees: see
+/// [`accumulate_composites`]).
 pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
-    forward_kinematics(model, data, q);
+    check::configuration(model, q);
     for i in 1..model.n_bodies() {
-        let x = &data.x_world_body[i];
+        let x_parent_body = placement(model, q, i);
+        let x = data.x_world_body[model.parent(i)] * x_parent_body;
+        data.x_parent_body[i] = x_parent_body;
+        data.x_world_body[i] = x;
         let joint = model.joint(i);
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {
             data.s_world[iv + c] = x.act_motion(&joint.subspace_column(c));
         }
-        data.composite_world[i] = model.inertia(i).transformed(x);
+        data.composite_world[i] = model.inertia(i).transformed(&x);
     }
 }
 

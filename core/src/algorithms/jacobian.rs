@@ -3,14 +3,14 @@
 
 use nalgebra::{DVector, Vector3};
 
-use super::kinematics::{Expressed, forward_kinematics};
+use super::kinematics::{Expressed, forward_kinematics_support};
 use crate::data::Data;
 use crate::model::Model;
 
 /// The 6 × nv Jacobian of a point fixed to body `body` at `p_world` [m, world]:
 /// rows 0–2 map q̇ to the point's linear velocity, rows 3–5 to the body's angular
 /// velocity, both in world axes. Written to `data.jacobian`; needs the poses of
-/// the last [`forward_kinematics`].
+/// `body` and its ancestors from the last [`crate::forward_kinematics`].
 pub fn point_jacobian(model: &Model, data: &mut Data, body: usize, p_world: &Vector3<f64>) {
     data.jacobian.fill(0.0);
     let mut i = body;
@@ -32,9 +32,11 @@ pub fn point_jacobian(model: &Model, data: &mut Data, body: usize, p_world: &Vec
 
 /// The Jacobian of frame `frame` (linear velocity of its origin over angular
 /// velocity) in world or local axes, written to `data.jacobian`. Runs
-/// [`forward_kinematics`] for `q`.
+/// [`crate::forward_kinematics`] for `q` on the frame's body and its ancestors only
+/// (the other bodies' poses in `data` are not updated), as Pinocchio's
+/// `computeFrameJacobian` does.
 pub fn frame_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>, frame: usize, expressed: Expressed) {
-    forward_kinematics(model, data, q);
+    forward_kinematics_support(model, data, q, model.frames()[frame].body);
     let f = &model.frames()[frame];
     let x_world_frame = data.x_world_body[f.body] * f.x_body_frame;
     point_jacobian(model, data, f.body, &x_world_frame.translation);
@@ -44,9 +46,10 @@ pub fn frame_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>, frame: u
 }
 
 /// The Jacobian of body `body`'s centre of mass (J_v of (5.18) over J_ω of (5.19)),
-/// world axes, written to `data.jacobian`. Runs [`forward_kinematics`] for `q`.
+/// world axes, written to `data.jacobian`. Runs [`crate::forward_kinematics`] for `q`
+/// on `body` and its ancestors only.
 pub fn body_com_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>, body: usize) {
-    forward_kinematics(model, data, q);
+    forward_kinematics_support(model, data, q, body);
     let com = data.x_world_body[body].transform_point(&model.inertia(body).com());
     point_jacobian(model, data, body, &com);
 }

@@ -18,6 +18,20 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
     }
 }
 
+/// [`forward_kinematics`] for body `body` and its ancestors only (the bodies whose
+/// joints move it): their `data.x_parent_body` and `data.x_world_body`; the other
+/// bodies' poses are left as they were.
+pub(crate) fn forward_kinematics_support(model: &Model, data: &mut Data, q: &DVector<f64>, body: usize) {
+    check::configuration(model, q);
+    // Depth-first numbering: the ancestors of `body` are the bodies before it whose
+    // subtree holds it, in root-to-tip order.
+    for i in (1..=body).filter(|&i| model.supports(i, body)) {
+        let x_parent_body = placement(model, q, i);
+        data.x_parent_body[i] = x_parent_body;
+        data.x_world_body[i] = data.x_world_body[model.parent(i)] * x_parent_body;
+    }
+}
+
 /// Pose of body `i` in its parent body at configuration `q`.
 #[inline]
 pub(crate) fn placement(model: &Model, q: &DVector<f64>, i: usize) -> Transform {

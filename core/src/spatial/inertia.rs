@@ -54,27 +54,29 @@ impl SpatialInertia {
     /// This inertia, given in `b`, re-expressed in `a` through `x_a_b`.
     ///
     /// With `R`, `t` the rotation and translation of `x_a_b` and `h' = R h`, the first
-    /// moment becomes `h' + m t` and the rotational inertia
+    /// moment becomes `c = h' + m t` and the rotational inertia
     /// `R Ī Rᵀ + (2 t·h' + m t·t) 𝟙 − h' tᵀ − t h'ᵀ − m t tᵀ` (*RBDA* eq. 2.66 with
-    /// `[a]× [b]×ᵀ = (a·b) 𝟙 − b aᵀ`): one rotation of a symmetric matrix and rank-one
-    /// terms, no 6 × 6 products.
+    /// `[a]× [b]×ᵀ = (a·b) 𝟙 − b aᵀ`). The rank-one terms are `−c tᵀ − t h'ᵀ`, symmetric,
+    /// so with `g = h' + c` the diagonal gains `t·g − tᵢ gᵢ` and entry (i, j) loses
+    /// `cᵢ tⱼ + tᵢ h'ⱼ`: one rotation of a symmetric matrix and twelve products, no
+    /// 6 × 6 products.
     #[inline]
     pub fn transformed(&self, x_a_b: &Transform) -> SpatialInertia {
         let r = &x_a_b.rotation;
         let t = x_a_b.translation;
         let m = self.mass;
-        let h_rot = r * self.first_moment;
+        let h = r * self.first_moment;
+        let c = h + t * m;
+        let g = h + c;
+        let tg = t.dot(&g);
         let rotated = rotate_symmetric(r, &self.inertia_origin);
-        let diagonal = 2.0 * t.dot(&h_rot) + m * t.norm_squared();
-        let mt = t * m;
-        let mut inertia_origin = rotated;
-        for c in 0..3 {
-            for row in 0..3 {
-                inertia_origin[(row, c)] -= h_rot[row] * t[c] + t[row] * h_rot[c] + t[row] * mt[c];
-            }
-            inertia_origin[(c, c)] += diagonal;
-        }
-        SpatialInertia { mass: m, first_moment: h_rot + mt, inertia_origin }
+        let xx = rotated[(0, 0)] + tg - t.x * g.x;
+        let yy = rotated[(1, 1)] + tg - t.y * g.y;
+        let zz = rotated[(2, 2)] + tg - t.z * g.z;
+        let xy = rotated[(0, 1)] - (c.x * t.y + t.x * h.y);
+        let xz = rotated[(0, 2)] - (c.x * t.z + t.x * h.z);
+        let yz = rotated[(1, 2)] - (c.y * t.z + t.y * h.z);
+        SpatialInertia { mass: m, first_moment: c, inertia_origin: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz) }
     }
 
     /// The 6 × 6 matrix mapping `[angular; linear]` motion to `[torque; force]` momentum.
