@@ -46,19 +46,30 @@ pub enum ProjectionError {
 /// Moves `q` onto the constraint manifold (e(q) = 0) by Gauss–Newton steps that each
 /// change q the least in the kinetic-energy metric; returns the largest residual left
 /// [m or rad]. Rows dependent at the solution are left as they are (see
-/// [`CLOSURE_TOLERANCE`]). Allocates nothing.
+/// [`CLOSURE_TOLERANCE`]). Allocates nothing, except the error (it names the closure).
 pub fn project_configuration(model: &Model, data: &mut Data, q: &mut DVector<f64>) -> Result<f64, ProjectionError> {
-    project_configuration_holding(model, data, q, None)
+    project_configuration_holding(model, data, q, None).map_err(|open| cannot_close(model, open.row, open.residual))
+}
+
+/// A constraint row a projection left open.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct LeftOpen {
+    /// The row with the largest residual.
+    pub row: usize,
+    /// [m or rad] its residual.
+    pub residual: f64,
 }
 
 /// [`project_configuration`] with the `held` velocity coordinates kept where they are
-/// (a joint on its stop).
+/// (a joint on its stop). Allocates nothing, also when the loop stays open (the
+/// simulator projects after every step, and a state that cannot close is left at the
+/// nearest configuration): the named error is [`project_configuration`]'s.
 pub(crate) fn project_configuration_holding(
     model: &Model,
     data: &mut Data,
     q: &mut DVector<f64>,
     held: Option<&[bool]>,
-) -> Result<f64, ProjectionError> {
+) -> Result<f64, LeftOpen> {
     if !model.has_constraints() {
         return Ok(0.0);
     }
@@ -86,7 +97,7 @@ pub(crate) fn project_configuration_holding(
     if largest <= CLOSURE_TOLERANCE {
         return Ok(largest);
     }
-    Err(cannot_close(model, row, largest))
+    Err(LeftOpen { row, residual: largest })
 }
 
 /// The error naming the closure or coupling of row `row`.

@@ -16,4 +16,4 @@ mod solver;
 pub use detector::{ContactDetector, NoContacts};
 pub use row::{Contact, ContactSettings, ExternalBody, Touches};
 pub use solver::ContactImpulse;
-pub(crate) use solver::{ContactSolver, Hold};
+pub(crate) use solver::{ContactSolver, Hold, reserved_contacts};

@@ -38,8 +38,14 @@ pub struct ContactImpulse {
     pub force: Vector3<f64>,
 }
 
-/// The solver's buffers, sized for the robot and grown (once) to the largest number of
-/// contacts seen, so that a step allocates nothing after the first.
+/// How many contacts per moving body the buffers are sized for at construction (a box
+/// on a plane touches by 4 corners, 8 within the margin): steps with at most that many
+/// allocate nothing.
+pub(crate) const RESERVED_CONTACTS_PER_BODY: usize = 8;
+
+/// The solver's buffers, sized for the robot and for [`RESERVED_CONTACTS_PER_BODY`]
+/// contacts per moving body at construction; a step with more contacts grows them to
+/// that number (once: the capacity is kept), so steps allocate nothing.
 #[derive(Clone, Debug)]
 pub(crate) struct ContactSolver {
     nv: usize,
@@ -77,23 +83,25 @@ impl ContactSolver {
     /// Buffers for `model`.
     pub(crate) fn new(model: &Model) -> Self {
         let nv = model.nv();
+        let m = reserved_contacts(model);
         Self {
             nv,
-            jacobian: Vec::new(),
-            response: Vec::new(),
-            frames: Vec::new(),
-            blocks: Vec::new(),
-            lambda: Vec::new(),
-            target: Vec::new(),
-            results: Vec::new(),
-            previous: Vec::new(),
+            jacobian: Vec::with_capacity(3 * nv * m),
+            response: Vec::with_capacity(3 * nv * m),
+            frames: Vec::with_capacity(m),
+            blocks: Vec::with_capacity(m),
+            lambda: Vec::with_capacity(m),
+            target: Vec::with_capacity(m),
+            results: Vec::with_capacity(m),
+            previous: Vec::with_capacity(m),
             factor: DMatrix::zeros(nv, nv),
             column: DVector::zeros(nv),
             pseudo_velocity: DVector::zeros(nv),
-            holds: Vec::new(),
-            hold_response: Vec::new(),
-            hold_diagonal: Vec::new(),
-            hold_lambda: Vec::new(),
+            // At most one held row per velocity coordinate.
+            holds: Vec::with_capacity(nv),
+            hold_response: Vec::with_capacity(nv * nv),
+            hold_diagonal: Vec::with_capacity(nv),
+            hold_lambda: Vec::with_capacity(nv),
         }
     }
 
@@ -377,6 +385,11 @@ impl ContactSolver {
         let start = 3 * self.nv * c + s * self.nv;
         &self.response[start..start + self.nv]
     }
+}
+
+/// The number of contacts the buffers of `model`'s contact solve are sized for.
+pub(crate) fn reserved_contacts(model: &Model) -> usize {
+    RESERVED_CONTACTS_PER_BODY * (model.n_bodies() - 1).max(1)
 }
 
 /// The robot body on the other side of a self-contact (0 when there is none).

@@ -9,7 +9,9 @@ use super::layout::Layout;
 use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
 use super::state::SimState;
 use crate::actuator::{Actuator, Coulomb};
-use crate::contact::{Contact, ContactDetector, ContactImpulse, ContactSettings, ContactSolver, ExternalBody, Hold};
+use crate::contact::{
+    Contact, ContactDetector, ContactImpulse, ContactSettings, ContactSolver, ExternalBody, Hold, reserved_contacts,
+};
 use crate::model::{BuildError, JointKind, Model, PositionLimits, validate_model};
 use crate::spatial::Force;
 
@@ -261,7 +263,7 @@ impl Simulator {
             modes: Modes { locked: vec![false; n], direction: vec![0.0; n] },
             contact: ContactWork {
                 settings: ContactSettings::default(),
-                contacts: Vec::new(),
+                contacts: Vec::with_capacity(reserved_contacts(&model)),
                 solver: ContactSolver::new(&model),
                 still_bodies: Vec::new(),
                 qd_before: DVector::zeros(n),
@@ -467,6 +469,11 @@ impl Simulator {
     /// penetration deeper than [`ContactSettings::margin`], which no step's motion makes
     /// (an initial state inside an obstacle).
     /// Refused for Dormand–Prince ([`SimError::ContactNeedsFixedStep`]).
+    ///
+    /// Allocates nothing after the first step (which sizes the buffers of the free
+    /// bodies) while the detector finds at most 8 contacts per moving body, the
+    /// capacity reserved by [`Self::new`]; a step with more grows the buffers once.
+    /// The detector's own allocations are its own.
     pub fn step_with_contacts(
         &mut self,
         state: &mut SimState,
@@ -479,6 +486,9 @@ impl Simulator {
             Integrator::DormandPrince { .. } => return Err(SimError::ContactNeedsFixedStep),
         };
         self.check_state(state)?;
+        // Sized for the free bodies at the first step (a no-op after).
+        self.contact.still_bodies.clear();
+        self.contact.still_bodies.reserve(bodies.len());
         let start = self.mechanical_energy(state);
         self.smooth_fixed_step(state, self.dt, rk4);
         self.clamp_past_stops(state);
