@@ -986,33 +986,7 @@ fn coupling_scenario(integrator: Integrator) -> Scenario {
 /// Two 0.2 m arms pivoted 1 m apart whose tips a spherical closure joins: it never
 /// closes, so every step's projection ends open.
 fn open_loop_scenario(integrator: Integrator) -> Scenario {
-    let arm = |name: &str, x: f64| {
-        JointSpec::new(
-            name,
-            JointType::Moving(JointKind::Revolute),
-            "base",
-            format!("{name}_link"),
-            Transform::from_translation(Vector3::new(x, 0.0, 0.0)),
-            Vector3::z(),
-        )
-    };
-    let tip = Transform::from_translation(Vector3::new(0.2, 0.0, 0.0));
-    let mut b = ModelBuilder::new("apart");
-    b.add_link("base", SpatialInertia::zero())
-        .add_link("left_link", robots::four_bar::bar(0.2))
-        .add_link("right_link", robots::four_bar::bar(0.2))
-        .add_joint(arm("left", 0.0))
-        .add_joint(arm("right", 1.0))
-        .add_loop(LoopSpec {
-            name: "tips".into(),
-            link_a: "left_link".into(),
-            x_link_a_frame: tip,
-            link_b: "right_link".into(),
-            x_link_b_frame: tip,
-            kind: LoopKind::Spherical,
-            axis: Vector3::z(),
-        });
-    let sim = Simulator::new(b.build().unwrap(), integrator, 1e-3).unwrap();
+    let sim = Simulator::new(sim_common::arms_apart(), integrator, 1e-3).unwrap();
     Scenario {
         sim,
         state: SimState::new(DVector::from_vec(vec![0.3, 2.0]), DVector::from_vec(vec![0.5, -0.5])),
@@ -1072,8 +1046,11 @@ fn contact_tree_scenario(integrator: Integrator) -> Scenario {
 const HALF: [f64; 3] = [0.2, 0.15, 0.1];
 
 /// A free box, or (with a flap) a box with a flap hinged on its side with stops and
-/// Coulomb friction.
+/// Coulomb friction ([`sim_common::box_with_flap`]).
 fn box_robot(flap: bool) -> Model {
+    if flap {
+        return sim_common::box_with_flap(2.0, HALF);
+    }
     let [a, b, c] = HALF;
     let mut builder = ModelBuilder::new("box");
     let body = SpatialInertia::from_mass_com_inertia(
@@ -1082,25 +1059,6 @@ fn box_robot(flap: bool) -> Model {
         inertia::solid_box(2.0, 2.0 * a, 2.0 * b, 2.0 * c),
     );
     builder.add_link("box", body).floating_base(true);
-    if flap {
-        let flap = SpatialInertia::from_mass_com_inertia(
-            0.3,
-            Vector3::new(0.1, 0.0, 0.0),
-            inertia::solid_box(0.3, 0.2, 0.2, 0.01),
-        );
-        builder.add_link("flap", flap);
-        let mut hinge = JointSpec::new(
-            "hinge",
-            JointType::Moving(JointKind::Revolute),
-            "box",
-            "flap",
-            Transform::from_translation(Vector3::new(a, 0.0, c)),
-            Vector3::y(),
-        );
-        hinge.limits = Some(PositionLimits { lower: -0.6, upper: 0.6, enforced: true });
-        hinge.actuator = Actuator { joint_coulomb: Coulomb::symmetric(0.02), ..Actuator::default() };
-        builder.add_joint(hinge);
-    }
     builder.build().unwrap()
 }
 

@@ -3,6 +3,8 @@
 //! a box resting, sticking and sliding on an incline, dropped plastically and
 //! elastically, and a floating ball hitting a free ball (Newton's third law).
 
+mod sim_common;
+
 use lagrange::contact::{Contact, ContactDetector, ContactSettings, ExternalBody, Touches};
 use lagrange::simulate::{Integrator, SimError, SimState, Simulator};
 use lagrange::*;
@@ -266,34 +268,7 @@ fn contact_with_the_adaptive_integrator_is_refused() {
 /// The box with a flap hinged on its top +x edge about y: limits ±0.6 rad (enforced)
 /// and Coulomb friction 0.02 N m on the hinge.
 fn box_with_flap() -> Model {
-    let [a, b, c] = HALF;
-    let mut builder = ModelBuilder::new("box_with_flap");
-    builder.add_link(
-        "box",
-        SpatialInertia::from_mass_com_inertia(
-            MASS,
-            Vector3::zeros(),
-            inertia::solid_box(MASS, 2.0 * a, 2.0 * b, 2.0 * c),
-        ),
-    );
-    let flap = SpatialInertia::from_mass_com_inertia(
-        0.3,
-        Vector3::new(0.1, 0.0, 0.0),
-        inertia::solid_box(0.3, 0.2, 0.2, 0.01),
-    );
-    builder.add_link("flap", flap);
-    let mut hinge = JointSpec::new(
-        "hinge",
-        JointType::Moving(JointKind::Revolute),
-        "box",
-        "flap",
-        Transform::from_translation(Vector3::new(a, 0.0, c)),
-        Vector3::y(),
-    );
-    hinge.limits = Some(PositionLimits { lower: -0.6, upper: 0.6, enforced: true });
-    hinge.actuator = Actuator { joint_coulomb: actuator::Coulomb::symmetric(0.02), ..Actuator::default() };
-    builder.add_joint(hinge).floating_base(true);
-    builder.build().unwrap()
+    sim_common::box_with_flap(MASS, HALF)
 }
 
 /// The box's corners and the flap's two tip corners against the plane z = 0.

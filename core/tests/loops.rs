@@ -4,6 +4,7 @@
 //! least-squares multipliers, J and γ as finite differences of e(q) and J q̇).
 
 mod common;
+mod sim_common;
 
 use common::*;
 use lagrange::robots::four_bar::{G, LENGTHS, bar};
@@ -401,34 +402,7 @@ fn an_open_state_closes_and_a_loop_that_cannot_close_is_refused_by_name() {
     let residual = sim.project_state(&mut state).unwrap();
     assert!(residual < 1e-13, "{residual:e}");
     // Two 0.2 m arms pivoted 1 m apart: their tips never meet.
-    let arm = |name: &str, x: f64| {
-        let placement = Transform::from_translation(Vector3::new(x, 0.0, 0.0));
-        JointSpec::new(
-            name,
-            JointType::Moving(JointKind::Revolute),
-            "base",
-            format!("{name}_link"),
-            placement,
-            Vector3::z(),
-        )
-    };
-    let tip = Transform::from_translation(Vector3::new(0.2, 0.0, 0.0));
-    let mut b = ModelBuilder::new("apart");
-    b.add_link("base", SpatialInertia::zero())
-        .add_link("left_link", bar(0.2))
-        .add_link("right_link", bar(0.2))
-        .add_joint(arm("left", 0.0))
-        .add_joint(arm("right", 1.0))
-        .add_loop(LoopSpec {
-            name: "tips".into(),
-            link_a: "left_link".into(),
-            x_link_a_frame: tip,
-            link_b: "right_link".into(),
-            x_link_b_frame: tip,
-            kind: LoopKind::Spherical,
-            axis: Vector3::z(),
-        });
-    let mut sim = Simulator::new(b.build().unwrap(), Integrator::Rk4, 0.01).unwrap();
+    let mut sim = Simulator::new(sim_common::arms_apart(), Integrator::Rk4, 0.01).unwrap();
     let mut state = SimState::new(DVector::from_vec(vec![0.3, 2.0]), DVector::zeros(2));
     let error = sim.project_state(&mut state).unwrap_err().to_string();
     assert!(error.contains("`tips` cannot close") && error.contains(" m (more than 1e-5)"), "{error}");

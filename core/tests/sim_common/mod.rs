@@ -109,3 +109,69 @@ pub fn bits(state: &SimState) -> Vec<u64> {
 pub fn trapezoid(samples: &[f64], dt: f64) -> f64 {
     samples.windows(2).map(|w| 0.5 * (w[0] + w[1]) * dt).sum()
 }
+
+/// A free box of `mass` \[kg\] and half-sides `half` \[m\] with a flap (0.3 kg) hinged on
+/// its top +x edge about y: limits ±0.6 rad (enforced) and Coulomb friction 0.02 N m on
+/// the hinge.
+pub fn box_with_flap(mass: f64, half: [f64; 3]) -> Model {
+    let [a, b, c] = half;
+    let mut builder = ModelBuilder::new("box_with_flap");
+    builder.add_link(
+        "box",
+        SpatialInertia::from_mass_com_inertia(
+            mass,
+            Vector3::zeros(),
+            inertia::solid_box(mass, 2.0 * a, 2.0 * b, 2.0 * c),
+        ),
+    );
+    let flap = SpatialInertia::from_mass_com_inertia(
+        0.3,
+        Vector3::new(0.1, 0.0, 0.0),
+        inertia::solid_box(0.3, 0.2, 0.2, 0.01),
+    );
+    builder.add_link("flap", flap);
+    let mut hinge = JointSpec::new(
+        "hinge",
+        JointType::Moving(JointKind::Revolute),
+        "box",
+        "flap",
+        Transform::from_translation(Vector3::new(a, 0.0, c)),
+        Vector3::y(),
+    );
+    hinge.limits = Some(PositionLimits { lower: -0.6, upper: 0.6, enforced: true });
+    hinge.actuator = Actuator { joint_coulomb: actuator::Coulomb::symmetric(0.02), ..Actuator::default() };
+    builder.add_joint(hinge).floating_base(true);
+    builder.build().unwrap()
+}
+
+/// Two 0.2 m arms pivoted 1 m apart whose tips a spherical closure joins: their tips
+/// never meet, so the loop cannot close.
+pub fn arms_apart() -> Model {
+    let arm = |name: &str, x: f64| {
+        JointSpec::new(
+            name,
+            JointType::Moving(JointKind::Revolute),
+            "base",
+            format!("{name}_link"),
+            Transform::from_translation(Vector3::new(x, 0.0, 0.0)),
+            Vector3::z(),
+        )
+    };
+    let tip = Transform::from_translation(Vector3::new(0.2, 0.0, 0.0));
+    let mut b = ModelBuilder::new("apart");
+    b.add_link("base", SpatialInertia::zero())
+        .add_link("left_link", robots::four_bar::bar(0.2))
+        .add_link("right_link", robots::four_bar::bar(0.2))
+        .add_joint(arm("left", 0.0))
+        .add_joint(arm("right", 1.0))
+        .add_loop(LoopSpec {
+            name: "tips".into(),
+            link_a: "left_link".into(),
+            x_link_a_frame: tip,
+            link_b: "right_link".into(),
+            x_link_b_frame: tip,
+            kind: LoopKind::Spherical,
+            axis: Vector3::z(),
+        });
+    b.build().unwrap()
+}
