@@ -52,6 +52,7 @@
 
 pub mod actuator;
 mod algorithms;
+pub mod batch;
 pub mod configuration;
 pub mod constraint;
 pub mod contact;
@@ -68,6 +69,7 @@ pub mod textbook;
 
 pub use actuator::Actuator;
 pub use algorithms::*;
+pub use batch::{BatchData, BatchStepError, aba_batch, rnea_batch, step_batch};
 pub use constraint::{
     constrained_aba, constraint_drift, constraint_jacobian, constraint_rank, constraint_residual,
     project_configuration, project_velocity,
