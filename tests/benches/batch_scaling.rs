@@ -1,8 +1,8 @@
 //! How the batch API scales with threads: `rnea_batch` and `aba_batch` over 4096 random
 //! states of the Puma 560 and the UR5, and one 2 ms semi-implicit Euler step of 1000
-//! Puma 560s (`step_batch`), each in rayon pools of 1 and 2 threads (one chunk per
-//! thread; the state batches also with 2 threads and 16 chunks, ids `2x16`):
-//! `cargo bench -p lagrange_tests --bench batch_scaling`.
+//! Puma 560s (`step_batch`; also of 30, a working set 33 times smaller), each in rayon
+//! pools of 1 and 2 threads (one chunk per thread; the state batches also with 2 threads
+//! and 16 chunks, ids `2x16`): `cargo bench -p lagrange_tests --bench batch_scaling`.
 
 use std::path::PathBuf;
 
@@ -16,7 +16,8 @@ use rand_chacha::ChaCha8Rng;
 use rayon::{ThreadPool, ThreadPoolBuilder};
 
 const STATES: usize = 4096;
-const ROBOTS: usize = 1000;
+/// The robots of the many-robot step: 1000, and 30 (a working set 33 times smaller).
+const ROBOTS: [usize; 2] = [1000, 30];
 const THREADS: [usize; 2] = [1, 2];
 
 fn pool(threads: usize) -> ThreadPool {
@@ -53,17 +54,17 @@ fn bench_states(c: &mut Criterion, name: &str, model: &Model) {
     group.finish();
 }
 
-fn bench_robots(c: &mut Criterion) {
+fn bench_robots(c: &mut Criterion, robots: usize) {
     let puma = lagrange::robots::builtin("puma560").unwrap();
     let qn = puma.pose("qn").unwrap();
     let mut rng = ChaCha8Rng::seed_from_u64(2);
     let start: Vec<_> =
-        (0..ROBOTS).map(|_| SimState::new(qn + random(&mut rng, 6, 0.5), random(&mut rng, 6, 1.0))).collect();
+        (0..robots).map(|_| SimState::new(qn + random(&mut rng, 6, 0.5), random(&mut rng, 6, 1.0))).collect();
     let mut sims: Vec<_> =
-        (0..ROBOTS).map(|_| Simulator::new(puma.model.clone(), Integrator::SemiImplicitEuler, 2e-3).unwrap()).collect();
+        (0..robots).map(|_| Simulator::new(puma.model.clone(), Integrator::SemiImplicitEuler, 2e-3).unwrap()).collect();
     let mut states = start.clone();
-    let mut group = c.benchmark_group("batch/puma560 x1000");
-    group.throughput(Throughput::Elements(ROBOTS as u64));
+    let mut group = c.benchmark_group(format!("batch/puma560 x{robots}"));
+    group.throughput(Throughput::Elements(robots as u64));
     for threads in THREADS {
         let pool = pool(threads);
         group.bench_function(BenchmarkId::new("step euler 2 ms", threads), |b| {
@@ -87,7 +88,9 @@ fn batch_scaling(c: &mut Criterion) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../assets/ur5/ur5_robot.urdf");
     let ur5 = urdf::load(&path, &UrdfOptions::default()).unwrap().model;
     bench_states(c, "ur5", &ur5);
-    bench_robots(c);
+    for robots in ROBOTS {
+        bench_robots(c, robots);
+    }
 }
 
 criterion_group!(benches, batch_scaling);
