@@ -4,7 +4,8 @@
 //!   and [`crate::aba`] at every state of a slice. A [`BatchData`] holds one [`Data`] per
 //!   chunk; the states are cut into as many contiguous runs of nearly equal length (they
 //!   differ by at most one state), and each run is evaluated in order, in one rayon task,
-//!   with its chunk's `Data`. Nothing is allocated after [`BatchData::new`].
+//!   with its chunk's `Data`. Nothing is allocated after [`BatchData::new`] (but for
+//!   rayon's queue of jobs, which a call from outside the pool grows now and then).
 //! - **Many robots**: [`step_batch`] advances every (simulator, state) pair by one
 //!   [`Simulator::step`], each robot in its own rayon task (the robots may be different
 //!   models and integrators).
@@ -81,7 +82,8 @@ impl BatchData {
 
     /// The chunks' working memory: after a batch, chunk `c`'s [`Data`] holds what the
     /// algorithm left for the last state of its run (states are split as the module
-    /// documentation says).
+    /// documentation says; a chunk with no state, when there are fewer states than
+    /// chunks, keeps what it held).
     pub fn data(&self) -> &[Data] {
         &self.data
     }
