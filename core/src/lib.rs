@@ -20,6 +20,7 @@
 //! | K, P | [`kinetic_energy`], [`potential_energy`] |
 //! | h_g, A_g | [`centroidal_momentum`], [`centroidal_map`] |
 //! | τ = Y(q, q̇, q̈) Θ, base parameters, least squares (5.40)–(5.43) | [`identification`] |
+//! | RNEA, ABA over many states, a step of many robots, on all cores | [`rnea_batch`], [`aba_batch`], [`step_batch`] |
 //!
 //! [`kinematics`] holds inverse kinematics (numerical, and the Puma 560's closed form)
 //! and the Toolbox's `jtraj` / `ctraj` trajectories.
