@@ -17,7 +17,7 @@
 use nalgebra::DVector;
 
 use super::check;
-use super::kinematics::placement;
+use super::kinematics::place_body;
 use crate::data::Data;
 use crate::model::Model;
 
@@ -35,10 +35,8 @@ pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
 pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
     check::configuration(model, q);
     for i in 1..model.n_bodies() {
-        let x_parent_body = placement(model, q, i);
-        let x = data.x_world_body[model.parent(i)] * x_parent_body;
-        data.x_parent_body[i] = x_parent_body;
-        data.x_world_body[i] = x;
+        place_body(model, data, q, i);
+        let x = data.x_world_body[i];
         let joint = model.joint(i);
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {

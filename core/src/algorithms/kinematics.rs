@@ -12,9 +12,7 @@ use crate::spatial::{Motion, Transform};
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
     check::configuration(model, q);
     for i in 1..model.n_bodies() {
-        let x_parent_body = placement(model, q, i);
-        data.x_parent_body[i] = x_parent_body;
-        data.x_world_body[i] = data.x_world_body[model.parent(i)] * x_parent_body;
+        place_body(model, data, q, i);
     }
 }
 
@@ -26,10 +24,17 @@ pub(crate) fn forward_kinematics_support(model: &Model, data: &mut Data, q: &DVe
     // Depth-first numbering: the ancestors of `body` are the bodies before it whose
     // subtree holds it, in root-to-tip order.
     for i in (1..=body).filter(|&i| model.supports(i, body)) {
-        let x_parent_body = placement(model, q, i);
-        data.x_parent_body[i] = x_parent_body;
-        data.x_world_body[i] = data.x_world_body[model.parent(i)] * x_parent_body;
+        place_body(model, data, q, i);
     }
+}
+
+/// Writes body `i`'s `data.x_parent_body` and `data.x_world_body` at `q` (its parent's
+/// world pose must be current).
+#[inline]
+pub(crate) fn place_body(model: &Model, data: &mut Data, q: &DVector<f64>, i: usize) {
+    let x_parent_body = placement(model, q, i);
+    data.x_parent_body[i] = x_parent_body;
+    data.x_world_body[i] = data.x_world_body[model.parent(i)] * x_parent_body;
 }
 
 /// Pose of body `i` in its parent body at configuration `q`.
