@@ -79,6 +79,8 @@ struct Case {
     /// Off the constraint manifold (equal to `q` without constraints).
     q_open: DVector<f64>,
     f_ext: Vec<Force>,
+    /// Every other one-degree-of-freedom coordinate, for `aba_locked`.
+    locked: Vec<bool>,
     frame: usize,
     body: usize,
     parameters: StandardParameters,
@@ -99,6 +101,7 @@ impl Case {
         let f_ext = (0..model.n_bodies())
             .map(|i| Force::new(Vector3::new(0.3, -0.2, 1.0) * i as f64, Vector3::new(0.1, 0.2, -0.1)))
             .collect();
+        let locked = (0..nv).map(|k| k % 2 == 0 && model.dof_joint(k).kind.is_scalar()).collect();
         let parameters = StandardParameters::new(&model, model.is_scalar());
         let y = RefCell::new(DMatrix::zeros(nv, parameters.len()));
         let (frame, body) = (model.frames().len() - 1, model.n_bodies() - 1);
@@ -109,6 +112,7 @@ impl Case {
             qdd,
             q_open,
             f_ext,
+            locked,
             frame,
             body,
             parameters,
@@ -247,6 +251,12 @@ fn algorithm_checks(c: &Case) -> Vec<Check<'_>> {
             "aba_with_external",
             Box::new(move |d| {
                 aba_with_external(m, d, q, qd, qdd, &c.f_ext);
+            }),
+        ),
+        (
+            "aba_locked",
+            Box::new(move |d| {
+                aba_locked(m, d, q, qd, qdd, Some(&c.f_ext), &c.locked);
             }),
         ),
         (

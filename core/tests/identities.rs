@@ -10,6 +10,7 @@ mod common;
 use common::*;
 use lagrange::*;
 use nalgebra::{DMatrix, DVector, Vector3};
+use rand::Rng;
 
 const TIGHT: f64 = 1e-12;
 
@@ -64,6 +65,105 @@ fn aba_inverts_rnea() {
         // numbers up to ~1e4, which costs digits in f64.
         assert_close(back.as_slice(), qdd.as_slice(), 1e-9, "ABA(RNEA(q̈))");
     });
+}
+
+/// Random wrenches on every body (body frames), the world's entry included.
+fn random_wrenches(model: &Model, seed: u64) -> Vec<Force> {
+    let mut r = rng(seed);
+    (0..model.n_bodies())
+        .map(|_| {
+            let force = random_vector(&mut r, 3, 5.0);
+            let torque = random_vector(&mut r, 3, 2.0);
+            Force::new(Vector3::new(force[0], force[1], force[2]), Vector3::new(torque[0], torque[1], torque[2]))
+        })
+        .collect()
+}
+
+#[test]
+fn aba_locked_solves_the_mass_matrix_system_with_locked_rows() {
+    // Independent: D(q) by CRBA and the bias by RNEA at q̈ = 0, the locked rows and
+    // columns dropped, the rest solved by Cholesky; each locked joint's torque is then
+    // its row of D q̈ + bias.
+    let mut case = 0u64;
+    for_every_case(|model, q, qd, tau| {
+        case += 1;
+        let n = model.nv();
+        let mut r = rng(case ^ 0x10c4);
+        let scalar: Vec<bool> = (0..n).map(|k| model.dof_joint(k).kind.is_scalar()).collect();
+        let masks = [
+            vec![false; n],
+            scalar.clone(),
+            (0..n).map(|k| scalar[k] && r.random_range(0.0..1.0) < 0.4).collect::<Vec<bool>>(),
+        ];
+        let f_ext = random_wrenches(model, case);
+        for locked in &masks {
+            for external in [None, Some(f_ext.as_slice())] {
+                let mut data = Data::new(model);
+                let zero = DVector::zeros(n);
+                let bias = match external {
+                    Some(f) => rnea_with_external(model, &mut data, q, qd, &zero, f).clone(),
+                    None => rnea(model, &mut data, q, qd, &zero).clone(),
+                };
+                let d = crba(model, &mut data, q).clone();
+                let free: Vec<usize> = (0..n).filter(|&k| !locked[k]).collect();
+                let d_free = DMatrix::from_fn(free.len(), free.len(), |a, b| d[(free[a], free[b])]);
+                let rhs = DVector::from_iterator(free.len(), free.iter().map(|&k| tau[k] - bias[k]));
+                let mut expected = DVector::zeros(n);
+                if !free.is_empty() {
+                    let solved = d_free.cholesky().expect("D is positive definite").solve(&rhs);
+                    for (a, &k) in free.iter().enumerate() {
+                        expected[k] = solved[a];
+                    }
+                }
+                let transmitted = &d * &expected + &bias;
+                let sentinel = 7.25;
+                data.tau.fill(sentinel);
+                let qdd = aba_locked(model, &mut data, q, qd, tau, external, locked).clone();
+                let what = format!(
+                    "{} joints, {} locked, external {}",
+                    n,
+                    locked.iter().filter(|l| **l).count(),
+                    external.is_some()
+                );
+                assert_close(qdd.as_slice(), expected.as_slice(), 1e-9, &format!("q̈ ({what})"));
+                for k in 0..n {
+                    if locked[k] {
+                        assert_eq!(qdd[k], 0.0, "locked q̈ {k} ({what})");
+                        let scale = scale_of(transmitted.as_slice());
+                        let err = (data.tau[k] - transmitted[k]).abs();
+                        assert!(
+                            err <= 1e-9 * scale,
+                            "torque of locked joint {k}: {} vs {} ({what})",
+                            data.tau[k],
+                            transmitted[k]
+                        );
+                    } else {
+                        assert_eq!(data.tau[k], sentinel, "tau of free coordinate {k} written ({what})");
+                    }
+                }
+                if locked.iter().all(|l| !l) {
+                    // No joint locked: ABA itself, bit for bit.
+                    let plain = match external {
+                        Some(f) => aba_with_external(model, &mut data, q, qd, tau, f).clone(),
+                        None => aba(model, &mut data, q, qd, tau).clone(),
+                    };
+                    assert_eq!(qdd, plain, "aba_locked with nothing locked is aba ({what})");
+                }
+            }
+        }
+    });
+}
+
+#[test]
+#[should_panic(expected = "only one-degree-of-freedom joints lock")]
+fn aba_locked_refuses_to_lock_a_free_flyer() {
+    let model = random_floating_tree(100, 2);
+    let mut data = Data::new(&model);
+    let n = model.nv();
+    let mut locked = vec![false; n];
+    locked[0] = true;
+    let q = lagrange::configuration::neutral(&model);
+    aba_locked(&model, &mut data, &q, &DVector::zeros(n), &DVector::zeros(n), None, &locked);
 }
 
 #[test]
@@ -218,15 +318,7 @@ fn jacobians_match_finite_differences_of_kinematics() {
 fn external_wrenches_enter_through_body_jacobians() {
     for_each_case(|model, q, qd, qdd| {
         let n = model.nv();
-        let mut r = rng(n as u64);
-        let f_ext: Vec<Force> = (0..model.n_bodies())
-            .map(|_| {
-                Force::new(
-                    random_vector(&mut r, 3, 5.0).fixed_rows::<3>(0).into_owned(),
-                    random_vector(&mut r, 3, 2.0).fixed_rows::<3>(0).into_owned(),
-                )
-            })
-            .collect();
+        let f_ext = random_wrenches(model, n as u64);
         let mut data = Data::new(model);
         let tau_free = rnea(model, &mut data, q, qd, qdd).clone();
         let tau = rnea_with_external(model, &mut data, q, qd, qdd, &f_ext).clone();

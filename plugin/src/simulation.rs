@@ -1,5 +1,7 @@
 //! The core simulator of one robot, as a component.
 
+use std::sync::Arc;
+
 use bevy::asset::AssetId;
 use bevy::ecs::component::Component;
 use bevy::log::warn;
@@ -56,7 +58,7 @@ impl RobotSimulation {
     /// `integrator`, and `detector` to find its contacts in a world.
     pub(crate) fn new(
         asset: AssetId<RobotAsset>,
-        model: Model,
+        model: Arc<Model>,
         integrator: Integrator,
         dt: f64,
         mut state: SimState,
@@ -291,7 +293,7 @@ impl RobotSimulation {
         if self.simulator.integrator() == integrator && self.simulator.dt().to_bits() == dt.to_bits() {
             return Ok(());
         }
-        let mut simulator = Simulator::new(self.simulator.model().clone(), integrator, dt)?;
+        let mut simulator = Simulator::new(self.simulator.shared_model().clone(), integrator, dt)?;
         simulator.set_commands(self.simulator.commands())?;
         if let Some((controller, gains)) = &self.controller {
             simulator.set_controller(*controller, gains)?;

@@ -2,6 +2,7 @@
 //! robots with a root and link entities, changed assets respawn.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use bevy::asset::{AssetEvent, AssetId, AssetServer, Assets, Handle};
 use bevy::ecs::component::Component;
@@ -14,6 +15,7 @@ use bevy::ecs::system::{Commands, Local, Query, Res, ResMut};
 use bevy::log::{error, info, warn};
 use bevy::time::{Fixed, Time};
 use bevy::transform::components::Transform;
+use lagrange::Model;
 use lagrange::simulate::SimState;
 use lagrange_rapier::collision::MeshMode;
 use lagrange_rapier::contact::RobotDetector;
@@ -104,6 +106,7 @@ pub(crate) fn spawn_robots(
     server: Res<AssetServer>,
     (settings, time): (Res<LagrangeSettings>, Res<Time<Fixed>>),
     mut failed: MessageWriter<RobotSpawnFailed>,
+    mut shared: Local<HashMap<AssetId<RobotAsset>, Arc<Model>>>,
     #[cfg(feature = "render")] mut visuals: VisualAssets,
 ) {
     let substeps = settings.substeps.max(1);
@@ -124,8 +127,13 @@ pub(crate) fn spawn_robots(
             _ => SimState::new(asset.description.initial_q.clone(), asset.description.initial_qd.clone()),
         };
         let detector = detector(asset, &state.q);
-        let model = asset.model().clone();
-        let sim = match RobotSimulation::new(handle.id(), model, settings.integrator, dt, state, detector) {
+        // Robots of one asset share one model (a crowd's working set stays small); a
+        // changed asset gets a new one.
+        let model = shared.entry(handle.id()).or_insert_with(|| Arc::new(asset.model().clone()));
+        if **model != *asset.model() {
+            *model = Arc::new(asset.model().clone());
+        }
+        let sim = match RobotSimulation::new(handle.id(), model.clone(), settings.integrator, dt, state, detector) {
             Ok(sim) => sim,
             Err(e) => {
                 let message = format!("robot `{}` ({entity}): cannot be simulated: {e}", asset.name());

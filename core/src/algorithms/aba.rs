@@ -26,7 +26,7 @@ pub fn aba<'a>(
     qd: &DVector<f64>,
     tau: &DVector<f64>,
 ) -> &'a DVector<f64> {
-    forward(model, data, q, qd, tau, None)
+    forward(model, data, q, qd, tau, None, None)
 }
 
 /// ABA with external wrenches `f_ext[i]` applied *on* body `i` (body frame, entry 0
@@ -40,7 +40,36 @@ pub fn aba_with_external<'a>(
     f_ext: &[Force],
 ) -> &'a DVector<f64> {
     check::wrench_vector(model, f_ext);
-    forward(model, data, q, qd, tau, Some(f_ext))
+    forward(model, data, q, qd, tau, Some(f_ext), None)
+}
+
+/// ABA with the one-degree-of-freedom joints marked in `locked` (one entry per velocity
+/// coordinate) held still: Featherstone's hybrid dynamics (*RBDA* §9.2), q̈ = 0 on the
+/// locked joints and the others' accelerations under `tau` (and the wrenches `f_ext`
+/// on the bodies, body frames, as in [`aba_with_external`]), written to `data.qdd`. A
+/// locked joint's articulated inertia passes to its parent whole, so no mass matrix is
+/// formed or factorised. For each locked coordinate `data.tau` receives the torque
+/// [N m or N] the joint must transmit to hold it (the row of D q̈ + C q̇ + φ − Jᵀ f_ext);
+/// its other entries are left as they were. Equal to solving D(q) q̈ = τ − bias with
+/// the locked rows replaced by q̈ₖ = 0.
+///
+/// # Panics
+/// When `locked` does not have `nv` entries or marks a coordinate of a spherical or
+/// free-flyer joint (only one-degree-of-freedom joints lock).
+pub fn aba_locked<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+    tau: &DVector<f64>,
+    f_ext: Option<&[Force]>,
+    locked: &[bool],
+) -> &'a DVector<f64> {
+    if let Some(f_ext) = f_ext {
+        check::wrench_vector(model, f_ext);
+    }
+    check::lock_mask(model, locked);
+    forward(model, data, q, qd, tau, f_ext, Some(locked))
 }
 
 fn forward<'a>(
@@ -50,6 +79,7 @@ fn forward<'a>(
     qd: &DVector<f64>,
     tau: &DVector<f64>,
     f_ext: Option<&[Force]>,
+    locked: Option<&[bool]>,
 ) -> &'a DVector<f64> {
     check::configuration(model, q);
     check::joint_vector(model, qd, "qd");
@@ -92,8 +122,10 @@ fn forward<'a>(
         }
         data.articulated_bias[i] = pa;
     }
+    let is_locked = |k: usize| locked.is_some_and(|l| l[k]);
     // Pass 2, tip to root: articulated inertias and bias forces. In world axes the
-    // parent receives IA − U D⁻¹ Uᵀ and pA + (IA − U D⁻¹ Uᵀ) c + U D⁻¹ u as they are.
+    // parent receives IA − U D⁻¹ Uᵀ and pA + (IA − U D⁻¹ Uᵀ) c + U D⁻¹ u as they are
+    // (IA and pA + IA c through a locked joint).
     for i in (1..n).rev() {
         let joint = model.joint(i);
         let range = block(model, i);
@@ -108,7 +140,12 @@ fn forward<'a>(
             let u = tau[range.start] - s.dot(&pa);
             data.aba_u[i] = u_vec;
             data.aba_d_u[i] = (d, u);
-            if p != 0 {
+            if is_locked(range.start) {
+                if p != 0 {
+                    data.articulated[p] += ia;
+                    data.articulated_bias[p] += Force::from_vector(&(pa + ia * c));
+                }
+            } else if p != 0 {
                 let transmitted = pa + ia * c + u_vec * ((u - u_vec.dot(&c)) / d);
                 data.articulated[p] += ia;
                 data.articulated[p].ger(-1.0 / d, &u_vec, &u_vec, 1.0);
@@ -133,9 +170,18 @@ fn forward<'a>(
         let range = block(model, i);
         if joint.kind.is_scalar() {
             let (d, u) = data.aba_d_u[i];
-            let qdd = (u - data.aba_u[i].dot(&a_prime.to_vector())) / d;
-            data.qdd[range.start] = qdd;
-            data.a_world[i] = a_prime + data.s_world[range.start].scale(qdd);
+            // The torque imbalance τ − Sᵀ(IA a′ + pA) that q̈ must take up.
+            let imbalance = u - data.aba_u[i].dot(&a_prime.to_vector());
+            let k = range.start;
+            if is_locked(k) {
+                data.qdd[k] = 0.0;
+                data.tau[k] = tau[k] - imbalance;
+                data.a_world[i] = a_prime;
+            } else {
+                let qdd = imbalance / d;
+                data.qdd[k] = qdd;
+                data.a_world[i] = a_prime + data.s_world[k].scale(qdd);
+            }
         } else {
             let (u_mat, d_inv, u) = &data.aba_multi[i];
             let qdd = d_inv * (u - u_mat.transpose() * a_prime.to_vector());

@@ -42,6 +42,30 @@ pub(crate) fn scalar(model: &Model, algorithm: &str) {
     );
 }
 
+/// Panics with a clear message when `locked` does not have `nv` entries or marks a
+/// coordinate of a spherical or free-flyer joint.
+#[inline]
+pub(crate) fn lock_mask(model: &Model, locked: &[bool]) {
+    assert_eq!(
+        locked.len(),
+        model.nv(),
+        "locked has {} entries, model `{}` has {} degrees of freedom",
+        locked.len(),
+        model.name(),
+        model.nv()
+    );
+    for (k, _) in locked.iter().enumerate().filter(|(_, l)| **l) {
+        let joint = model.dof_joint(k);
+        assert!(
+            joint.kind.is_scalar(),
+            "locked marks coordinate {k} of the {} joint `{}` in model `{}`; only one-degree-of-freedom joints lock",
+            joint.kind.name(),
+            joint.name,
+            model.name()
+        );
+    }
+}
+
 /// Panics with a clear message when `f_ext` does not have one wrench per body.
 #[inline]
 pub(crate) fn wrench_vector(model: &Model, f_ext: &[crate::spatial::Force]) {

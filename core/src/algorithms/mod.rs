@@ -15,7 +15,7 @@ mod kinematics;
 mod operational_space;
 mod rnea;
 
-pub use aba::{aba, aba_with_external};
+pub use aba::{aba, aba_locked, aba_with_external};
 pub use center_of_mass::{center_of_mass, center_of_mass_jacobian};
 pub use centroidal::{CentroidalMomentum, centroidal_map, centroidal_momentum};
 pub use christoffel::christoffel_symbols;

@@ -44,7 +44,6 @@ pub(crate) struct Scratch {
     pub data: Data,
     pub q: DVector<f64>,
     pub qd: DVector<f64>,
-    pub zero: DVector<f64>,
     /// [N m] joint torque from the actuators (after saturation).
     pub tau: DVector<f64>,
     /// [N m] friction torque.
@@ -55,8 +54,6 @@ pub(crate) struct Scratch {
     pub net: DVector<f64>,
     /// [rad/s²] accelerations.
     pub qdd: DVector<f64>,
-    /// Mass matrix with locked rows replaced by identity rows.
-    pub mass: DMatrix<f64>,
     /// [N m] torque a locked joint's friction or stop must supply (see `f_needed`).
     pub holding: DVector<f64>,
 }
@@ -68,13 +65,11 @@ impl Scratch {
             data: Data::new(model),
             q: DVector::zeros(model.nq()),
             qd: DVector::zeros(n),
-            zero: DVector::zeros(n),
             tau: DVector::zeros(n),
             friction: DVector::zeros(n),
             current: DVector::zeros(n),
             net: DVector::zeros(n),
             qdd: DVector::zeros(n),
-            mass: DMatrix::zeros(n, n),
             holding: DVector::zeros(n),
         }
     }
@@ -231,80 +226,35 @@ fn controller_torques(inputs: &Inputs, s: &mut Scratch) {
     }
 }
 
-/// q̈ from the net torques: ABA when nothing is locked; otherwise D(q) with the locked
-/// rows and columns replaced by identity rows (so q̈ = 0 there), factorised in place.
+/// q̈ from the net torques by ABA, the locked joints held (q̈ = 0 there, [`crate::aba_locked`]).
 /// Loop closures and couplings then correct q̈ ([`crate::constraint`]). For locked
 /// joints `holding` receives the torque their friction or stop supplies.
 fn accelerations(inputs: &Inputs, s: &mut Scratch) {
     let model = inputs.model;
-    let n = model.nv();
     let any_locked = inputs.locked.iter().any(|&l| l);
-    if !any_locked {
-        let qdd = if inputs.has_external {
-            crate::aba_with_external(model, &mut s.data, &s.q, &s.qd, &s.net, inputs.external)
-        } else {
-            crate::aba(model, &mut s.data, &s.q, &s.qd, &s.net)
-        };
-        s.qdd.copy_from(qdd);
+    let external = inputs.has_external.then_some(inputs.external);
+    let qdd = if any_locked {
+        crate::aba_locked(model, &mut s.data, &s.q, &s.qd, &s.net, external, inputs.locked)
+    } else if let Some(external) = external {
+        crate::aba_with_external(model, &mut s.data, &s.q, &s.qd, &s.net, external)
     } else {
-        // bias with external wrenches: RNEA at q̈ = 0.
-        let bias = if inputs.has_external {
-            crate::rnea_with_external(model, &mut s.data, &s.q, &s.qd, &s.zero, inputs.external)
-        } else {
-            crate::rnea(model, &mut s.data, &s.q, &s.qd, &s.zero)
-        };
-        for k in 0..n {
-            s.qdd[k] = s.net[k] - bias[k];
-            s.holding[k] = s.qdd[k];
-        }
-        crate::crba(model, &mut s.data, &s.q);
-        s.mass.copy_from(&s.data.mass_matrix);
-        for k in 0..n {
-            if inputs.locked[k] {
-                s.mass.row_mut(k).fill(0.0);
-                s.mass.column_mut(k).fill(0.0);
-                s.mass[(k, k)] = 1.0;
-                s.qdd[k] = 0.0;
-            }
-        }
-        solve_in_place(&mut s.mass, &mut s.qdd);
+        crate::aba(model, &mut s.data, &s.q, &s.qd, &s.net)
+    };
+    s.qdd.copy_from(qdd);
+    // Holding torque: what friction (or the stop) must supply so that q̈ₖ = 0, the net
+    // torque less what the joint must transmit: f = τ − (D q̈ + bias)ₖ.
+    for (k, &locked) in inputs.locked.iter().enumerate() {
+        s.holding[k] = if locked { s.net[k] - s.data.tau[k] } else { 0.0 };
     }
     if model.has_constraints() {
         crate::constraint::enforce(model, &mut s.data, &s.q, &s.qd, &mut s.qdd, Some(inputs.locked));
-    }
-    if !any_locked {
-        return;
-    }
-    // Holding torque: what friction (or the stop) must supply so that q̈ₖ = 0:
-    // f = τ − bias + (Jᵀ λ)ₖ − (D q̈)ₖ.
-    let constrained = model.has_constraints();
-    for k in 0..n {
-        if inputs.locked[k] {
-            let d_qdd: f64 = (0..n).map(|j| s.data.mass_matrix[(k, j)] * s.qdd[j]).sum();
-            let closure = if constrained { s.data.constraints.forces[k] } else { 0.0 };
-            s.holding[k] -= d_qdd - closure;
-        } else {
-            s.holding[k] = 0.0;
-        }
-    }
-}
-
-/// Solves `m x = b` (x written to `b`) for the symmetric positive-definite `m` with
-/// nalgebra's Cholesky factorisation, in place: `m` holds the factor afterwards.
-/// Allocates nothing (the matrix is moved in and out, not copied).
-pub(crate) fn solve_in_place(m: &mut DMatrix<f64>, b: &mut DVector<f64>) {
-    let n = b.len();
-    let matrix = std::mem::take(m);
-    match nalgebra::Cholesky::new(matrix) {
-        Some(cholesky) => {
-            cholesky.solve_mut(b);
-            *m = cholesky.unpack();
-        }
-        None => {
-            // Not positive definite (a massless chain): no acceleration is defined;
-            // the NaN guard of the simulator reports it.
-            b.fill(f64::NAN);
-            *m = DMatrix::zeros(n, n);
+        // The closures' correction Δq̈ changes what a locked joint transmits by
+        // (D Δq̈)ₖ, and their forces (Jᵀ λ)ₖ act on it too.
+        let data = &s.data;
+        for (k, _) in inputs.locked.iter().enumerate().filter(|(_, l)| **l) {
+            let d_step: f64 =
+                data.mass_matrix.row(k).iter().zip(data.constraints.step.iter()).map(|(d, s)| d * s).sum();
+            s.holding[k] -= d_step - data.constraints.forces[k];
         }
     }
 }
@@ -360,10 +310,5 @@ mod tests {
                 assert!((out.column(k) - inverse.column(k)).amax() < 1e-12, "column {k}");
             }
         }
-        let mut b = DVector::from_vec(vec![1.0, -2.0, 0.5, 3.0]);
-        let expected = &inverse * &b;
-        let mut work = m.clone();
-        solve_in_place(&mut work, &mut b);
-        assert!((b - expected).amax() < 1e-12);
     }
 }

@@ -1,6 +1,8 @@
 //! The simulator: commands in, motion out, one fixed output step at a time.
 
 use nalgebra::{DMatrix, DVector};
+use std::sync::Arc;
+
 use thiserror::Error;
 
 use super::command::{Command, Controller, Gains};
@@ -118,7 +120,8 @@ pub enum SimError {
 
 /// Settings that hold over many steps.
 struct Config {
-    model: Model,
+    /// Shared between the simulators of identical robots (one copy in cache).
+    model: Arc<Model>,
     actuators: Vec<Actuator>,
     commands: Vec<Command>,
     gains: Vec<Gains>,
@@ -204,7 +207,12 @@ impl Simulator {
     /// A simulator for `model` stepping `dt` \[s\] per [`Simulator::step`], with zero
     /// torque commands, computed-torque gains for ω = 10 rad/s, and the source's joint
     /// friction (URDF `<dynamics>`) merged into the actuators' joint-side friction.
-    pub fn new(model: Model, integrator: Integrator, dt: f64) -> Result<Self, SimError> {
+    ///
+    /// `model` is a [`Model`] or an `Arc<Model>`: simulators of identical robots can share
+    /// one model (as Pinocchio's one `Model`, many `Data`), which keeps a crowd's working
+    /// set small.
+    pub fn new(model: impl Into<Arc<Model>>, integrator: Integrator, dt: f64) -> Result<Self, SimError> {
+        let model: Arc<Model> = model.into();
         if !(dt.is_finite() && dt > 0.0) {
             return Err(SimError::BadStep { dt });
         }
@@ -294,6 +302,11 @@ impl Simulator {
 
     /// The model being simulated.
     pub fn model(&self) -> &Model {
+        &self.config.model
+    }
+
+    /// The simulated model as shared with other simulators (see [`Self::new`]).
+    pub fn shared_model(&self) -> &Arc<Model> {
         &self.config.model
     }
 
@@ -392,7 +405,9 @@ impl Simulator {
     /// When `state`'s vectors do not have one entry per joint ([`Self::step`] returns
     /// an error for that instead).
     pub fn evaluate(&mut self, state: &SimState) {
-        self.select_modes(state);
+        if self.select_modes(state) {
+            return;
+        }
         self.load(state);
         let inputs = inputs(&self.config, &self.modes);
         let w = &mut self.work;
@@ -655,7 +670,7 @@ impl Simulator {
 
     /// One fixed step of the smooth dynamics, stops and sticking left to the caller.
     fn smooth_fixed_step(&mut self, state: &mut SimState, h: f64, rk4: bool) {
-        self.select_modes(state);
+        let evaluated = self.select_modes(state);
         self.load(state);
         let inputs = inputs(&self.config, &self.modes);
         let model = &self.config.model;
@@ -669,14 +684,20 @@ impl Simulator {
                 if s > 0 {
                     w.displacement.axpy(offset * h, &w.stages[s - 1], 1.0);
                 }
-                stage(&inputs, w, &layout, s);
+                // Stage 0 is at x itself (x ⊕ 0 = x exactly when every joint has one
+                // degree of freedom): the mode selection's evaluation, if it left one.
+                if !(s == 0 && evaluated && model.is_scalar()) {
+                    stage(&inputs, w, &layout, s);
+                }
             }
             w.displacement.fill(0.0);
             for (s, weight) in weights.iter().enumerate() {
                 w.displacement.axpy(weight * h, &w.stages[s], 1.0);
             }
         } else {
-            evaluate(&inputs, &mut w.scratch, &w.x, &mut w.stages[0]);
+            if !evaluated {
+                evaluate(&inputs, &mut w.scratch, &w.x, &mut w.stages[0]);
+            }
             w.displacement.copy_from(&w.stages[0]);
             w.displacement.scale_mut(h);
             // Semi-implicit: positions move with the new velocities.
@@ -866,8 +887,10 @@ impl Simulator {
     /// Decides which joints are held for the coming step: those at rest with Coulomb
     /// friction or against a stop, as long as the torque needed to hold them stays
     /// within the static friction band (or pushes into the stop). The others slip,
-    /// friction opposing their motion or, at rest, their impending motion.
-    fn select_modes(&mut self, state: &SimState) {
+    /// friction opposing their motion or, at rest, their impending motion. Returns
+    /// whether its last evaluation, left in `work.x`, `work.stages[0]` and the scratch, is
+    /// the one at `state` with the modes chosen (the step's first evaluation).
+    fn select_modes(&mut self, state: &SimState) -> bool {
         let n = self.config.model.nv();
         let mut any = false;
         for k in 0..n {
@@ -878,7 +901,7 @@ impl Simulator {
             any |= candidate;
         }
         if !any {
-            return;
+            return false;
         }
         self.load(state);
         for _ in 0..=n {
@@ -918,9 +941,10 @@ impl Simulator {
                     self.modes.locked[k] = false;
                     self.modes.direction[k] = direction;
                 }
-                None => break,
+                None => return true,
             }
         }
+        false
     }
 
     fn at_limit(&self, state: &SimState, k: usize) -> Option<Bound> {
