@@ -7,8 +7,11 @@
 //!   with its chunk's `Data`. Nothing is allocated after [`BatchData::new`] (but for
 //!   rayon's queue of jobs, which a call from outside the pool grows now and then).
 //! - **Many robots**: [`step_batch`] advances every (simulator, state) pair by one
-//!   [`Simulator::step`], each robot in its own rayon task (the robots may be different
-//!   models and integrators).
+//!   [`Simulator::step`], the robots cut into one contiguous run per chunk, each run in
+//!   one rayon task stepping in its chunk's [`Workspace`] ([`Simulator::step_with`]):
+//!   a crowd's step buffers stay in the threads' caches. The robots may be different
+//!   models and integrators; those of another shape than the batch's model step in
+//!   their own buffers.
 //!
 //! The results are those of the sequential calls, bit for bit: each state or robot is
 //! computed by the same code on its own buffers, whatever the chunk count or the
@@ -40,18 +43,18 @@ use thiserror::Error;
 use crate::algorithms::{aba, rnea};
 use crate::data::Data;
 use crate::model::Model;
-use crate::simulate::{SimError, SimState, Simulator};
+use crate::simulate::{SimError, SimState, Simulator, Workspace};
 
-/// Working memory for evaluating one [`Model`] at many states in parallel: one
-/// [`Data`] per chunk, sized once, so that [`rnea_batch`] and [`aba_batch`] allocate
-/// nothing.
+/// Working memory for evaluating one [`Model`] at many states, or stepping many of its
+/// robots, in parallel: one [`Workspace`] (with its [`Data`]) per chunk, sized once, so
+/// that [`rnea_batch`], [`aba_batch`] and [`step_batch`] allocate nothing.
 ///
 /// More chunks than threads let rayon balance the load when other work shares the
 /// cores; fewer chunks than threads leave threads idle.
 #[derive(Clone, Debug)]
 pub struct BatchData {
     /// One per chunk.
-    data: Vec<Data>,
+    workspaces: Vec<Workspace>,
     /// The sizes of the model the buffers were made for.
     n_bodies: usize,
     nv: usize,
@@ -72,20 +75,20 @@ impl BatchData {
     /// When `chunks` is 0.
     pub fn with_chunks(model: &Model, chunks: usize) -> Self {
         assert!(chunks > 0, "a batch needs at least one chunk");
-        Self { data: vec![Data::new(model); chunks], n_bodies: model.n_bodies(), nv: model.nv() }
+        Self { workspaces: vec![Workspace::new(model); chunks], n_bodies: model.n_bodies(), nv: model.nv() }
     }
 
-    /// The number of chunks (of [`Data`]).
+    /// The number of chunks.
     pub fn chunks(&self) -> usize {
-        self.data.len()
+        self.workspaces.len()
     }
 
     /// The chunks' working memory: after a batch, chunk `c`'s [`Data`] holds what the
     /// algorithm left for the last state of its run (states are split as the module
     /// documentation says; a chunk with no state, when there are fewer states than
     /// chunks, keeps what it held).
-    pub fn data(&self) -> &[Data] {
-        &self.data
+    pub fn data(&self) -> impl ExactSizeIterator<Item = &Data> {
+        self.workspaces.iter().map(|w| &w.work.scratch.data)
     }
 
     /// Panics with a clear message when `model` is not the size these buffers were made for.
@@ -122,7 +125,9 @@ pub fn rnea_batch(
 ) {
     batch.check(model);
     states(model, q, &[("qd", qd), ("qdd", qdd)], ("tau_out", tau_out));
-    split(&mut batch.data, tau_out, 0, &|data, i, tau| tau.copy_from(rnea(model, data, &q[i], &qd[i], &qdd[i])));
+    split(&mut batch.workspaces, tau_out, 0, &|w, i, tau| {
+        tau.copy_from(rnea(model, &mut w.work.scratch.data, &q[i], &qd[i], &qdd[i]))
+    });
 }
 
 /// Joint accelerations q̈ = D⁻¹(τ − C q̇ − φ) ([rad/s² or m/s²], as [`crate::aba`]) produced
@@ -145,7 +150,9 @@ pub fn aba_batch(
 ) {
     batch.check(model);
     states(model, q, &[("qd", qd), ("tau", tau)], ("qdd_out", qdd_out));
-    split(&mut batch.data, qdd_out, 0, &|data, i, qdd| qdd.copy_from(aba(model, data, &q[i], &qd[i], &tau[i])));
+    split(&mut batch.workspaces, qdd_out, 0, &|w, i, qdd| {
+        qdd.copy_from(aba(model, &mut w.work.scratch.data, &q[i], &qd[i], &tau[i]))
+    });
 }
 
 /// The size checks of a batch: every slice as long as `q`, every vector of the right length.
@@ -178,25 +185,30 @@ fn states(model: &Model, q: &[DVector<f64>], joint: &[(&str, &[DVector<f64>])], 
     }
 }
 
-/// Runs `f(data, i, &mut out[i - first])` for every entry of `out` (state `i` of the
-/// batch is `first + ` its index in `out`), the entries cut into one contiguous run per
-/// `Data`, of lengths proportional to the number of `Data` on each side of every cut
-/// (so runs differ by at most one entry); the halves run as a [`rayon::join`].
-fn split<O: Send>(data: &mut [Data], out: &mut [O], first: usize, f: &(impl Fn(&mut Data, usize, &mut O) + Sync)) {
+/// Runs `f(workspace, i, &mut out[i - first])` for every entry of `out` (state `i` of
+/// the batch is `first + ` its index in `out`), the entries cut into one contiguous run
+/// per workspace, of lengths proportional to the number of workspaces on each side of
+/// every cut (so runs differ by at most one entry); the halves run as a [`rayon::join`].
+fn split<O: Send>(
+    workspaces: &mut [Workspace],
+    out: &mut [O],
+    first: usize,
+    f: &(impl Fn(&mut Workspace, usize, &mut O) + Sync),
+) {
     if out.is_empty() {
         return;
     }
-    if let [data] = data {
+    if let [workspace] = workspaces {
         for (k, o) in out.iter_mut().enumerate() {
-            f(data, first + k, o);
+            f(workspace, first + k, o);
         }
         return;
     }
-    let half = data.len() / 2;
-    let at = out.len() * half / data.len();
-    let (data_left, data_right) = data.split_at_mut(half);
+    let half = workspaces.len() / 2;
+    let at = out.len() * half / workspaces.len();
+    let (left, right) = workspaces.split_at_mut(half);
     let (out_left, out_right) = out.split_at_mut(at);
-    rayon::join(|| split(data_left, out_left, first, f), || split(data_right, out_right, first + at, f));
+    rayon::join(|| split(left, out_left, first, f), || split(right, out_right, first + at, f));
 }
 
 /// The failure of a [`step_batch`]: the first robot (lowest index) whose step failed,
@@ -214,18 +226,25 @@ pub struct BatchStepError {
 }
 
 /// Advances every robot `states[i]` by one output step of `simulators[i]`
-/// ([`Simulator::step`]: its integrator and step dt \[s\]), the robots in parallel.
+/// ([`Simulator::step`]: its integrator and step dt \[s\]), the robots in parallel: cut
+/// into contiguous runs, one per chunk of `batch` (of at most ⌈n / chunks⌉ robots), each
+/// run stepped in order in its chunk's [`Workspace`] ([`Simulator::step_with`]; a robot
+/// whose model has another shape than `batch`'s steps in its own buffers).
 ///
 /// Every robot is stepped, whether or not others fail; each ends bit for bit as
 /// `simulators[i].step(&mut states[i])` leaves it (a robot whose step fails too: its
-/// state untouched when the state was refused, NaN entries when it diverged). The
-/// error, if any, names the failed robot of lowest index and counts the failures;
-/// check the others' states (or step them alone) to find them all. Allocates nothing
-/// beyond what the steps do.
+/// state untouched when the state was refused, NaN entries when it diverged), and the
+/// simulators' accessors read what they would. The error, if any, names the failed
+/// robot of lowest index and counts the failures; check the others' states (or step
+/// them alone) to find them all. Allocates nothing beyond what the steps do.
 ///
 /// # Panics
 /// When `states` and `simulators` differ in length.
-pub fn step_batch(simulators: &mut [Simulator], states: &mut [SimState]) -> Result<(), BatchStepError> {
+pub fn step_batch(
+    simulators: &mut [Simulator],
+    states: &mut [SimState],
+    batch: &mut BatchData,
+) -> Result<(), BatchStepError> {
     assert_eq!(
         states.len(),
         simulators.len(),
@@ -233,11 +252,26 @@ pub fn step_batch(simulators: &mut [Simulator], states: &mut [SimState]) -> Resu
         states.len(),
         simulators.len()
     );
+    let run = simulators.len().div_ceil(batch.chunks()).max(1);
     simulators
-        .par_iter_mut()
-        .zip(states)
+        .par_chunks_mut(run)
+        .zip(states.par_chunks_mut(run))
+        .zip(batch.workspaces.par_iter_mut())
         .enumerate()
-        .map(|(robot, (sim, state))| sim.step(state).err().map(|source| BatchStepError { robot, failed: 1, source }))
+        .map(|(c, ((simulators, states), workspace))| {
+            let mut first: Option<BatchStepError> = None;
+            for (k, (sim, state)) in simulators.iter_mut().zip(states).enumerate() {
+                let stepped =
+                    if workspace.fits(sim.model()) { sim.step_with(state, workspace) } else { sim.step(state) };
+                if let Err(source) = stepped {
+                    match &mut first {
+                        Some(e) => e.failed += 1,
+                        None => first = Some(BatchStepError { robot: c * run + k, failed: 1, source }),
+                    }
+                }
+            }
+            first
+        })
         // rayon keeps the operands of a reduction in order: `a` comes before `b`.
         .reduce(
             || None,

@@ -26,7 +26,7 @@ use common::{plus, random_configuration, random_floating_tree, random_inertia, r
 use lagrange::actuator::{Coulomb, DcMotor, Stribeck};
 use lagrange::contact::{Contact, ContactDetector, ExternalBody, Touches};
 use lagrange::identification::{StandardParameters, regressor};
-use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimState, Simulator};
+use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimState, Simulator, Workspace};
 use lagrange::*;
 use lagrange_test_support::allocations::{Counting, allocations_in};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
@@ -49,8 +49,9 @@ const EXEMPT: [(&str, &str); 3] = [
 ];
 
 /// The [`Simulator`] methods taking a `SimState`, all run by [`simulator_steps_do_not_allocate`].
-const SIMULATOR_METHODS: [&str; 7] = [
+const SIMULATOR_METHODS: [&str; 8] = [
     "Simulator::step",
+    "Simulator::step_with",
     "Simulator::step_with_contacts",
     "Simulator::evaluate",
     "Simulator::mechanical_energy",
@@ -451,8 +452,8 @@ fn public_functions_do_not_allocate() {
 // The list is complete.
 // ---------------------------------------------------------------------------------
 
-/// Every `pub fn` below `core/src` that takes a `&Data`, `&mut Data`, `&SimState` or
-/// `&mut SimState`, as `name` (free functions) or `Type::name` (methods), outside the
+/// Every `pub fn` below `core/src` with a `&Data`, `&mut Data`, `&SimState` or
+/// `&mut SimState` parameter, as `name` (free functions) or `Type::name` (methods), outside the
 /// `#[cfg(test)]` modules.
 fn public_data_functions() -> BTreeSet<String> {
     let mut found = BTreeSet::new();
@@ -471,6 +472,8 @@ fn public_data_functions() -> BTreeSet<String> {
             let rest = &text[at + "pub fn ".len()..];
             let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
             let signature = without_lifetimes(&rest[..rest.find(['{', ';']).unwrap_or(rest.len())]);
+            // The parameters only (a return type may name a Data without taking one).
+            let signature = signature.split("->").next().unwrap_or("");
             let takes = ["&mut Data", "&Data", "&mut SimState", "&SimState"].iter().any(|t| {
                 signature
                     .match_indices(t)
@@ -671,18 +674,25 @@ fn simulator_steps_do_not_allocate() {
 type Method = fn(&mut Simulator, &mut SimState);
 
 fn run_scenario(label: &str, mut s: Scenario, failures: &mut Vec<String>, used: &mut BTreeSet<&'static str>) {
-    let step = |s: &mut Scenario| match &mut s.world {
+    // Without contact, every other step runs in a shared workspace (`step_with`).
+    let mut workspace = Workspace::new(s.sim.model());
+    let mut step = |s: &mut Scenario, k: usize| match &mut s.world {
+        None if k % 2 == 1 => s.sim.step_with(&mut s.state, &mut workspace).unwrap(),
         None => s.sim.step(&mut s.state).unwrap(),
         Some((detector, bodies)) => s.sim.step_with_contacts(&mut s.state, detector.as_mut(), bodies).unwrap(),
     };
-    used.insert(if s.world.is_some() { "Simulator::step_with_contacts" } else { "Simulator::step" });
+    if s.world.is_some() {
+        used.insert("Simulator::step_with_contacts");
+    } else {
+        used.extend(["Simulator::step", "Simulator::step_with"]);
+    }
     // One warm-up step.
-    step(&mut s);
+    step(&mut s, 0);
     let mut trace =
         Trace { start: Some(s.state.clone()), warm_up_contacts: s.sim.contacts().len(), ..Trace::default() };
     let (mut total, mut first) = (0, None);
     for k in 0..s.steps {
-        let count = allocations_in(|| step(&mut s));
+        let count = allocations_in(|| step(&mut s, k));
         if count > 0 {
             total += count;
             first.get_or_insert(k);

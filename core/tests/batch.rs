@@ -1,7 +1,7 @@
 //! The batch API against the sequential calls, bit for bit: `rnea_batch` and
 //! `aba_batch` for several chunk counts and state counts (0, 1, counts the chunks do
-//! not divide), `step_batch` for robots of different models and integrators, its
-//! errors, and the size checks' messages.
+//! not divide), `step_batch` for robots of different models and integrators (in the
+//! chunks' workspaces or their own), its errors, and the size checks' messages.
 
 mod common;
 
@@ -112,26 +112,44 @@ fn robots_to_step(k: usize) -> (Vec<Simulator>, Vec<SimState>) {
         .unzip()
 }
 
+/// The batch's model for [`robots_to_step`]: the Puma's (the random trees step in
+/// their own buffers).
+fn puma_batch(chunks: usize) -> BatchData {
+    BatchData::with_chunks(&robots::builtin("puma560").unwrap().model, chunks)
+}
+
 #[test]
 fn step_batch_equals_step_bit_for_bit() {
-    for k in [0, 1, 2, 7, 20] {
+    for (k, chunks) in [(0, 1), (1, 2), (2, 1), (7, 3), (20, 2), (20, 7)] {
         let (mut sims, mut states) = robots_to_step(k);
         let (mut alone, mut alone_states) = robots_to_step(k);
+        let mut batch = puma_batch(chunks);
         for _ in 0..5 {
-            step_batch(&mut sims, &mut states).unwrap();
+            step_batch(&mut sims, &mut states, &mut batch).unwrap();
             for (sim, state) in alone.iter_mut().zip(&mut alone_states) {
                 sim.step(state).unwrap();
             }
         }
         for (i, (got, want)) in states.iter().zip(&alone_states).enumerate() {
+            let what = format!("robot {i} of {k} in {chunks} chunks");
             assert_bits(
                 &[got.q.clone(), got.qd.clone(), got.current.clone()],
                 &[want.q.clone(), want.qd.clone(), want.current.clone()],
-                &format!("robot {i} of {k}"),
+                &what,
             );
             assert_eq!(got.time.to_bits(), want.time.to_bits());
             assert_eq!(got.step_size.to_bits(), want.step_size.to_bits());
             assert_eq!(got.energy, want.energy);
+            let (sim, sim_alone) = (&sims[i], &alone[i]);
+            assert_bits(
+                &[sim.applied_torque().clone(), sim.friction_torque().clone(), sim.acceleration().clone()],
+                &[
+                    sim_alone.applied_torque().clone(),
+                    sim_alone.friction_torque().clone(),
+                    sim_alone.acceleration().clone(),
+                ],
+                &format!("{what}: the accessors"),
+            );
         }
     }
 }
@@ -146,7 +164,7 @@ fn step_batch_names_the_first_failed_robot_and_steps_the_others() {
         s[6].qd = DVector::zeros(3);
     }
     let before = states.clone();
-    let err = step_batch(&mut sims, &mut states).unwrap_err();
+    let err = step_batch(&mut sims, &mut states, &mut puma_batch(2)).unwrap_err();
     assert_eq!(err.robot, 3);
     assert_eq!(err.failed, 2);
     assert!(matches!(err.source, SimError::Size { what: _, got: 2, expected: _ }), "{:?}", err.source);
@@ -217,5 +235,5 @@ fn batch_data_needs_a_chunk() {
 #[should_panic(expected = "states has 2 entries, simulators has 3")]
 fn step_batch_panics_on_a_missing_state() {
     let (mut sims, mut states) = robots_to_step(3);
-    step_batch(&mut sims, &mut states[..2]).ok();
+    step_batch(&mut sims, &mut states[..2], &mut puma_batch(1)).ok();
 }

@@ -492,3 +492,69 @@ fn a_very_stiff_motor_current_does_not_stall_dormand_prince() {
     });
     assert!(state.qd[0] > 1.0, "the motor turns the arm: {}", state.qd[0]);
 }
+
+/// Built-in robots (with friction, motors, a loop) stepped by two simulators each that
+/// take turns in one shared workspace, against the same pair stepping in their own
+/// buffers: the same bits in the states and in what the accessors read.
+#[test]
+fn step_with_a_shared_workspace_equals_step_bit_for_bit() {
+    let integrators =
+        [Integrator::SemiImplicitEuler, Integrator::Rk4, Integrator::DormandPrince { rtol: 1e-8, atol: 1e-10 }];
+    for name in ["puma560", "four_bar", "one_link_geared_arm", "rr_simulink"] {
+        let robot = robots::builtin(name).unwrap();
+        let model = std::sync::Arc::new(robot.model.clone());
+        for integrator in integrators {
+            let make = || {
+                let mut sim = Simulator::new(model.clone(), integrator, 2e-3).unwrap();
+                if let Some(m) = sim.actuators()[0].motor {
+                    sim.set_command(0, Command::Voltage(0.5 * m.voltage_limit.unwrap_or(12.0))).unwrap();
+                }
+                let mut state = SimState::at_rest(robot.default_pose().clone());
+                sim.project_state(&mut state).unwrap();
+                (sim, state)
+            };
+            let (mut shared, mut alone) = ([make(), make()], [make(), make()]);
+            // The second robot starts moving, so that the two differ.
+            for pair in [&mut shared[1], &mut alone[1]] {
+                pair.1.qd.fill(0.7);
+                pair.0.project_state(&mut pair.1).unwrap();
+            }
+            let mut workspace = Workspace::new(&model);
+            for step in 0..60 {
+                for ((sim, state), (sim_alone, state_alone)) in shared.iter_mut().zip(alone.iter_mut()) {
+                    sim.step_with(state, &mut workspace).unwrap();
+                    sim_alone.step(state_alone).unwrap();
+                    let what = format!("{name}, {}, step {step}", integrator.name());
+                    assert_eq!(state, state_alone, "{what}: states differ");
+                    for (got, want, accessor) in [
+                        (sim.applied_torque(), sim_alone.applied_torque(), "applied torque"),
+                        (sim.friction_torque(), sim_alone.friction_torque(), "friction torque"),
+                        (sim.acceleration(), sim_alone.acceleration(), "acceleration"),
+                        (sim.motor_current(), sim_alone.motor_current(), "motor current"),
+                        (sim.constraint_forces(), sim_alone.constraint_forces(), "constraint forces"),
+                        (sim.constraint_multipliers(), sim_alone.constraint_multipliers(), "multipliers"),
+                    ] {
+                        let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                        assert_eq!(bits(got), bits(want), "{what}: {accessor}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn step_with_refuses_a_workspace_of_another_shape() {
+    let puma = robots::builtin("puma560").unwrap();
+    let mut sim = Simulator::new(puma.model.clone(), Integrator::SemiImplicitEuler, 1e-3).unwrap();
+    let mut state = SimState::at_rest(puma.default_pose().clone());
+    let mut workspace = Workspace::new(&robots::builtin("scara").unwrap().model);
+    assert!(!workspace.fits(sim.model()));
+    let err = sim.step_with(&mut state, &mut workspace).unwrap_err();
+    assert!(matches!(err, SimError::WorkspaceMismatch { .. }), "{err:?}");
+    assert!(
+        err.to_string().starts_with("robot `puma560`: the workspace was made for a model of another shape"),
+        "{err}"
+    );
+    assert_eq!(state.time, 0.0, "the state is untouched");
+}

@@ -7,7 +7,8 @@
 //! the same motion. Its wall time is the wall time per simulated second, and its
 //! inverse the real-time factor:
 //!
-//! - `core/1`: 1000 `Simulator`s stepped in a plain loop on one thread;
+//! - `core/1`: 1000 `Simulator`s sharing one `Arc<Model>`, stepped in a plain loop on
+//!   one thread with `Simulator::step_with` in one `Workspace` (what the plugin does);
 //! - `core/2`: the same split into two halves, one per thread (`std::thread::scope`):
 //!   what two threads can give on this machine at best;
 //! - `plugin/<pool>`: the plugin's `FixedUpdate` schedule (Prepare, Step, Writeback with
@@ -30,6 +31,7 @@
 
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use bevy::app::{TaskPoolOptions, TaskPoolThreadAssignmentPolicy};
@@ -38,7 +40,7 @@ use bevy::tasks::ComputeTaskPool;
 use bevy::time::TimeUpdateStrategy;
 use bevy_lagrange::{BuiltinRobot, JointState, LagrangePlugin, RobotSimulation};
 use criterion::{BenchmarkId, Criterion, SamplingMode};
-use lagrange::simulate::{Integrator, SimState, Simulator};
+use lagrange::simulate::{Integrator, SimState, Simulator, Workspace};
 use nalgebra::DVector;
 
 const ROBOTS: usize = 1000;
@@ -190,13 +192,17 @@ fn parent() {
     let (q0, end) = reference();
     let puma = lagrange::robots::builtin("puma560").unwrap();
     let start = SimState::at_rest(q0);
+    let model = Arc::new(puma.model.clone());
     let mut sims: Vec<(Simulator, SimState)> = (0..ROBOTS)
-        .map(|_| (Simulator::new(puma.model.clone(), INTEGRATOR, DT.as_secs_f64()).unwrap(), start.clone()))
+        .map(|_| (Simulator::new(model.clone(), INTEGRATOR, DT.as_secs_f64()).unwrap(), start.clone()))
         .collect();
     let step_all = |sims: &mut [(Simulator, SimState)]| {
+        // One workspace per thread (made once per run: 60 kB, nothing next to a second
+        // of stepping).
+        let mut workspace = Workspace::new(&model);
         for _ in 0..STEPS {
             for (sim, state) in sims.iter_mut() {
-                sim.step(state).unwrap();
+                sim.step_with(state, &mut workspace).unwrap();
             }
         }
     };

@@ -6,7 +6,7 @@ use bevy::asset::AssetId;
 use bevy::ecs::component::Component;
 use bevy::log::warn;
 use lagrange::contact::ContactImpulse;
-use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimState, Simulator};
+use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimState, Simulator, Workspace};
 use lagrange::{Data, Force, Model, Transform};
 use lagrange_rapier::contact::RobotDetector;
 use lagrange_rapier::world::World;
@@ -188,13 +188,14 @@ impl RobotSimulation {
     /// One fixed step alone (no contacts): `substeps` core steps of `dt` \[s\] with
     /// `integrator`, rebuilding the simulator first when either changed. Does nothing for
     /// a stopped robot; a failed step restores the state before it and stops the robot.
-    pub(crate) fn advance(&mut self, integrator: Integrator, dt: f64, substeps: u32) {
+    /// The core steps run in `workspace` (which must fit the model).
+    pub(crate) fn advance(&mut self, integrator: Integrator, dt: f64, substeps: u32, workspace: &mut Workspace) {
         if !self.begin_step(integrator, dt) {
             return;
         }
         self.in_world = false;
         for _ in 0..substeps {
-            let result = self.simulator.step(&mut self.state);
+            let result = self.simulator.step_with(&mut self.state, workspace);
             if !self.record(result) {
                 return;
             }

@@ -2,9 +2,12 @@
 
 use bevy::ecs::change_detection::{DetectChanges, Ref};
 use bevy::ecs::entity::Entity;
-use bevy::ecs::system::{Query, Res, ResMut};
+use bevy::ecs::system::{Local, Query, Res, ResMut};
 use bevy::log::warn;
 use bevy::time::{Fixed, Time};
+use bevy::utils::Parallel;
+use lagrange::Model;
+use lagrange::simulate::Workspace;
 
 use crate::{JointCommand, JointState, LagrangeSettings, LagrangeWorld, RobotSimulation};
 
@@ -35,20 +38,27 @@ pub(crate) fn apply_inputs(mut robots: Query<(Entity, &mut RobotSimulation, Ref<
 }
 
 /// Advances every robot by one fixed step: `substeps` core steps of
-/// `Time<Fixed>::timestep() / substeps`. Alone (no [`LagrangeWorld`]), in parallel;
-/// in a world, every robot in turn at each core step, with its contacts, then the
-/// world's bodies.
+/// `Time<Fixed>::timestep() / substeps`. Alone (no [`LagrangeWorld`]), in parallel,
+/// each thread stepping its robots in its own [`Workspace`] per model shape (a crowd's
+/// step buffers stay in the threads' caches); in a world, every robot in turn at each
+/// core step, with its contacts, then the world's bodies.
 pub(crate) fn step_robots(
     settings: Res<LagrangeSettings>,
     time: Res<Time<Fixed>>,
     mut physics: ResMut<LagrangeWorld>,
     mut robots: Query<&mut RobotSimulation>,
+    workspaces: Local<Parallel<Vec<Workspace>>>,
 ) {
     let substeps = settings.substeps.max(1);
     let dt = time.timestep().as_secs_f64() / f64::from(substeps);
     let integrator = settings.integrator;
     let Some((world, generation)) = physics.world_mut() else {
-        robots.par_iter_mut().for_each(|mut sim| sim.advance(integrator, dt, substeps));
+        robots.par_iter_mut().for_each(|mut sim| {
+            workspaces.scope(|workspaces| {
+                let workspace = workspace_for(workspaces, sim.model());
+                sim.advance(integrator, dt, substeps, workspace);
+            })
+        });
         return;
     };
     for mut sim in &mut robots {
@@ -64,5 +74,16 @@ pub(crate) fn step_robots(
     }
     for mut sim in &mut robots {
         sim.end_step();
+    }
+}
+
+/// The workspace in `workspaces` that fits `model`, made (once per shape) if none does.
+fn workspace_for<'a>(workspaces: &'a mut Vec<Workspace>, model: &Model) -> &'a mut Workspace {
+    match workspaces.iter().position(|w| w.fits(model)) {
+        Some(i) => &mut workspaces[i],
+        None => {
+            workspaces.push(Workspace::new(model));
+            workspaces.last_mut().expect("just pushed")
+        }
     }
 }

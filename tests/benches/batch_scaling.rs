@@ -67,6 +67,7 @@ fn bench_robots(c: &mut Criterion, robots: usize) {
     group.throughput(Throughput::Elements(robots as u64));
     for threads in THREADS {
         let pool = pool(threads);
+        let mut batch = pool.install(|| BatchData::new(&puma.model));
         group.bench_function(BenchmarkId::new("step euler 2 ms", threads), |b| {
             b.iter(|| {
                 // Back to the start after each simulated second.
@@ -75,7 +76,7 @@ fn bench_robots(c: &mut Criterion, robots: usize) {
                         s.clone_from(s0);
                     }
                 }
-                pool.install(|| step_batch(&mut sims, &mut states)).unwrap();
+                pool.install(|| step_batch(&mut sims, &mut states, &mut batch)).unwrap();
             })
         });
     }

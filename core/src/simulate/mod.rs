@@ -4,7 +4,8 @@
 //! A [`Simulator`] holds the model, the actuators, the commands and every buffer; a
 //! [`SimState`] holds what changes (time, q, q̇, motor currents, the energy ledger).
 //! [`Simulator::step`] advances the state by one output step with the chosen
-//! [`Integrator`].
+//! [`Integrator`]; [`Simulator::step_with`] steps in a [`Workspace`] shared by many
+//! simulators (one per thread), which keeps a crowd of robots in cache.
 //!
 //! - **Motors**: torque, current or voltage commands; a DC motor's current is a state
 //!   when its inductance is positive (integrated with the mechanics by RK4 and
@@ -27,8 +28,10 @@ mod layout;
 mod rhs;
 mod simulator;
 mod state;
+mod workspace;
 
 pub use command::{Command, Controller, Gains};
 pub use integrator::Integrator;
 pub use simulator::{SimError, Simulator};
 pub use state::{EnergyLedger, SimState};
+pub use workspace::Workspace;

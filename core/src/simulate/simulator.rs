@@ -1,6 +1,6 @@
 //! The simulator: commands in, motion out, one fixed output step at a time.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use std::sync::Arc;
 
 use thiserror::Error;
@@ -8,8 +8,9 @@ use thiserror::Error;
 use super::command::{Command, Controller, Gains};
 use super::integrator::{Integrator, dopri};
 use super::layout::Layout;
-use super::rhs::{Inputs, LEDGER, Scratch, evaluate, inverse_columns};
+use super::rhs::{Inputs, LEDGER, evaluate, inverse_columns};
 use super::state::SimState;
+use super::workspace::{Work, Workspace};
 use crate::actuator::{Actuator, Coulomb};
 use crate::contact::{
     Contact, ContactDetector, ContactImpulse, ContactSettings, ContactSolver, ExternalBody, Hold, reserved_contacts,
@@ -35,6 +36,14 @@ pub enum SimError {
         joint: String,
         /// `current` or `voltage`.
         command: &'static str,
+    },
+    /// A [`Workspace`] made for a model of another shape.
+    #[error(
+        "robot `{robot}`: the workspace was made for a model of another shape (coordinates, bodies, frames or constraint rows); make one with Workspace::new for this model"
+    )]
+    WorkspaceMismatch {
+        /// The simulated robot.
+        robot: String,
     },
     /// A vector of the wrong size.
     #[error("{what} has {got} entries, expected {expected}")]
@@ -152,28 +161,6 @@ struct ContactWork {
     holds: Vec<(usize, Hold)>,
 }
 
-/// Buffers.
-struct Work {
-    scratch: Scratch,
-    /// State at the step's start, at a stage, at the step's end ([`Layout`]).
-    x: DVector<f64>,
-    x_stage: DVector<f64>,
-    x_new: DVector<f64>,
-    /// Rates at the stages (tangent vectors).
-    stages: Vec<DVector<f64>>,
-    /// A stage's displacement from `x` (tangent vector).
-    displacement: DVector<f64>,
-    /// [rad/s, m/s] velocities of a stage, before `dexp⁻¹`.
-    velocity: DVector<f64>,
-    minv: DMatrix<f64>,
-    factor: DMatrix<f64>,
-    column: DVector<f64>,
-    /// Joints an impulse stops.
-    members: Vec<bool>,
-    /// [rad/s] velocities at the start of the step.
-    qd_start: DVector<f64>,
-}
-
 /// Integrates a [`Model`] with its actuators: equation (5.26) with motors, friction
 /// that sticks, joint stops, external wrenches and the built-in controller.
 ///
@@ -182,7 +169,8 @@ struct Work {
 pub struct Simulator {
     config: Config,
     modes: Modes,
-    work: Work,
+    /// Boxed, so that [`Self::step_with`] swaps it with a workspace's in O(1).
+    work: Box<Work>,
     contact: ContactWork,
     integrator: Integrator,
     dt: f64,
@@ -251,23 +239,8 @@ impl Simulator {
             // beyond, the exact update too (the current is then all but algebraic).
             Integrator::DormandPrince { .. } => stiffness_within(1e4),
         };
-        let layout = Layout::new(&model);
-        let (size, tangent) = (layout.state_len(), layout.tangent_len());
         Ok(Self {
-            work: Work {
-                scratch: Scratch::new(&model),
-                x: DVector::zeros(size),
-                x_stage: DVector::zeros(size),
-                x_new: DVector::zeros(size),
-                stages: vec![DVector::zeros(tangent); 7],
-                displacement: DVector::zeros(tangent),
-                velocity: DVector::zeros(n),
-                minv: DMatrix::zeros(n, n),
-                factor: DMatrix::zeros(n, n),
-                column: DVector::zeros(n),
-                members: vec![false; n],
-                qd_start: DVector::zeros(n),
-            },
+            work: Box::new(Work::new(&model)),
             modes: Modes { locked: vec![false; n], direction: vec![0.0; n] },
             contact: ContactWork {
                 settings: ContactSettings::default(),
@@ -466,6 +439,23 @@ impl Simulator {
             self.close_constraints(state);
         }
         self.check_finite(state)
+    }
+
+    /// [`Self::step`] in `workspace`'s buffers instead of the simulator's own: the same
+    /// bits, and the accessors ([`Self::applied_torque`], [`Self::acceleration`], …)
+    /// read the same values afterwards. Step many simulators with one workspace per
+    /// thread and their steps' buffers stay in that thread's cache: only each robot's
+    /// state, commands and modes are fetched (see [`Workspace`]). Refused
+    /// ([`SimError::WorkspaceMismatch`]) for a workspace of another model's shape.
+    pub fn step_with(&mut self, state: &mut SimState, workspace: &mut Workspace) -> Result<(), SimError> {
+        if !workspace.fits(&self.config.model) {
+            return Err(SimError::WorkspaceMismatch { robot: self.config.model.name().to_string() });
+        }
+        std::mem::swap(&mut self.work, &mut workspace.work);
+        let result = self.step(state);
+        std::mem::swap(&mut self.work, &mut workspace.work);
+        self.work.copy_outputs_from(&workspace.work);
+        result
     }
 
     /// Advances `state` by one step `dt` with contact: the smooth step, then the
