@@ -102,12 +102,12 @@ fn forward<'a>(
         let v_joint = joint.motion_of(rates);
         data.v[i] = x.inverse_act_motion(&data.v[parent]) + v_joint;
         let v_joint_world = if joint.kind.is_scalar() {
-            let s = x_world.act_motion(&joint.motion_subspace());
+            let s = joint.subspace_column_in(&x_world, 0);
             data.s_world[range.start] = s;
             s.scale(rates[0])
         } else {
             for (c, column) in range.clone().enumerate() {
-                data.s_world[column] = x_world.act_motion(&joint.subspace_column(c));
+                data.s_world[column] = joint.subspace_column_in(&x_world, c);
             }
             x_world.act_motion(&v_joint)
         };

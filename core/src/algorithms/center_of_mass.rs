@@ -42,7 +42,7 @@ pub fn center_of_mass_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>)
         let joint = model.joint(i);
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {
-            let m = x.act_motion(&joint.subspace_column(c));
+            let m = joint.subspace_column_in(x, c);
             let linear = m.linear * sub.mass + m.angular.cross(&sub.first_moment);
             data.jacobian.fixed_view_mut::<3, 1>(0, iv + c).copy_from(&(linear / mass));
         }

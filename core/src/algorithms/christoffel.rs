@@ -40,7 +40,7 @@ pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
         let joint = model.joint(i);
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {
-            data.s_world[iv + c] = x.act_motion(&joint.subspace_column(c));
+            data.s_world[iv + c] = joint.subspace_column_in(&x, c);
         }
         data.composite_world[i] = model.inertia(i).transformed(&x);
     }

@@ -8,7 +8,7 @@
 //! coordinate k of joint j's subtree: one force Fₖ = Iᶜₖ Sₖ per column and one 6-vector
 //! dot product per entry, no 6 × 6 matrices and no transform walked up the tree. Bodies
 //! are numbered depth first, so a subtree's coordinates are contiguous and column j's
-//! entries below the diagonal are one contiguous run; the upper triangle is mirrored.
+//! entries below the diagonal are one contiguous run, each mirrored above it as it is written.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -23,28 +23,31 @@ use crate::model::Model;
 /// `data.composite_world` (the subtrees' composite inertias, world axes).
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMatrix<f64> {
     prepare(model, data, q);
-    // Joints on different branches do not couple: those entries stay zero.
-    data.mass_matrix.as_mut_slice().fill(0.0);
     let nv = model.nv();
+    let mass = data.mass_matrix.as_mut_slice();
+    // Joints on different branches do not couple: those entries stay zero.
+    mass.fill(0.0);
     for i in (1..model.n_bodies()).rev() {
         let joint_i = model.joint(i);
         let columns = block(model, i);
         let subtree_end = model.subtree_end_v(i);
+        let composite = &data.composite_world[i];
         for c in columns.clone() {
-            data.composite_force[c] = data.composite_world[i].mul_motion(&data.s_world[c]);
+            data.composite_force[c] = composite.mul_motion(&data.s_world[c]);
         }
         for c in columns {
-            let s = &data.s_world[c];
-            let column = &mut data.mass_matrix.as_mut_slice()[c * nv..(c + 1) * nv];
-            for (entry, f) in column[c..subtree_end].iter_mut().zip(&data.composite_force[c..subtree_end]) {
-                *entry = s.dot(f);
+            let s = data.s_world[c];
+            // Entry (k, c) below the diagonal and its mirror (c, k), column-major.
+            for (k, f) in (c..subtree_end).zip(&data.composite_force[c..subtree_end]) {
+                let entry = s.dot(f);
+                mass[c * nv + k] = entry;
+                mass[k * nv + c] = entry;
             }
         }
         if joint_i.kind.is_scalar() {
             let v = model.idx_v(i - 1);
-            data.mass_matrix[(v, v)] += joint_i.actuator.armature();
+            mass[v * nv + v] += joint_i.actuator.armature();
         }
     }
-    data.mass_matrix.fill_upper_triangle_with_lower_triangle();
     &data.mass_matrix
 }

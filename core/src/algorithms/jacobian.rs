@@ -20,7 +20,7 @@ pub fn point_jacobian(model: &Model, data: &mut Data, body: usize, p_world: &Vec
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {
             // The column as a world-axis motion about the world origin, moved to the point.
-            let m = x.act_motion(&joint.subspace_column(c));
+            let m = joint.subspace_column_in(x, c);
             let linear = m.linear + m.angular.cross(p_world);
             let mut col = data.jacobian.column_mut(iv + c);
             col.fixed_rows_mut::<3>(0).copy_from(&linear);

@@ -37,7 +37,7 @@ pub fn frame_jacobian_time_variation<'a>(
         let joint = model.joint(i);
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {
-            let s = x.act_motion(&joint.subspace_column(c));
+            let s = joint.subspace_column_in(x, c);
             let s_dot = v.cross(&s);
             let linear = s_dot.linear + s_dot.angular.cross(&p) + s.angular.cross(&p_dot);
             let mut col = data.jacobian_dot.column_mut(iv + c);

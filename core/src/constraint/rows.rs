@@ -95,7 +95,7 @@ pub(crate) fn fill_jacobian(model: &Model, data: &mut Data) {
         let body = model.dof_body(v);
         let joint = model.joint(body);
         let c = v - model.idx_v(body - 1);
-        let s_world = data.x_world_body[body].act_motion(&joint.subspace_column(c));
+        let s_world = joint.subspace_column_in(&data.x_world_body[body], c);
         let mut row = 0;
         for l in model.loops() {
             let rows = l.kind().rows();

@@ -175,6 +175,22 @@ impl Joint {
         }
     }
 
+    /// Column `c` of the motion subspace re-expressed through `x_a_body` (the moved
+    /// body's pose in a frame `a`): `x_a_body.act_motion(&self.subspace_column(c))`, without
+    /// the products by the column's zero half (a revolute column is `(R k, p × R k)`, a
+    /// prismatic one `(0, R k)`).
+    #[inline]
+    pub fn subspace_column_in(&self, x_a_body: &Transform, c: usize) -> Motion {
+        match self.kind {
+            JointKind::Revolute | JointKind::Continuous => {
+                let angular = x_a_body.rotation * self.axis.into_inner();
+                Motion::new(angular, x_a_body.translation.cross(&angular))
+            }
+            JointKind::Prismatic => Motion::new(Vector3::zeros(), x_a_body.rotation * self.axis.into_inner()),
+            JointKind::Spherical | JointKind::FreeFlyer => x_a_body.act_motion(&self.subspace_column(c)),
+        }
+    }
+
     /// The motion subspace of a one-degree-of-freedom joint (its only column).
     #[inline]
     pub fn motion_subspace(&self) -> Motion {
