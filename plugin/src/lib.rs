@@ -8,7 +8,8 @@
 //!   [`LagrangeSystems::Step`] and [`LagrangeSystems::Writeback`] in `FixedUpdate` (or
 //!   the schedule you pick), each run one step of `Time<Fixed>::timestep()` in
 //!   `substeps` core steps; robots step in parallel (`Query::par_iter_mut`) on Bevy's
-//!   compute task pool — serially when it has one thread, which is what Bevy's default
+//!   compute task pool, each thread in one [`lagrange::simulate::Workspace`] per model
+//!   shape, robots of one asset sharing one model — serially when it has one thread, which is what Bevy's default
 //!   split gives on up to 3 cores (one IO, one async-compute, the rest compute, each at
 //!   least one). On such machines give it every core: set `min_threads` of the
 //!   `compute` policy of `TaskPoolPlugin`'s `TaskPoolOptions` to the number of cores

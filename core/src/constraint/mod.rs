@@ -2,7 +2,7 @@
 //! acceleration level inside the dynamics and kept on their manifold by projection.
 //!
 //! A model's [`crate::Model::loops`] and [`crate::Model::couplings`] give rows
-//! ([`rows`]): a residual e(q), the Jacobian J of the velocity rows and the drift
+//! (`rows`): a residual e(q), the Jacobian J of the velocity rows and the drift
 //! γ = J̇ q̇. [`constrained_aba`] solves the tree's dynamics with them,
 //!
 //! ```text

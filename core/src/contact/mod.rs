@@ -4,7 +4,7 @@
 //! a signed distance, friction and restitution — and knows no geometry: a
 //! [`ContactDetector`] (parry3d's narrow phase in `lagrange_rapier`) finds them at the
 //! poses the simulator hands it. Each step the simulator solves all of them as one
-//! velocity-level problem with Coulomb friction cones ([`solve`]): the robot through
+//! velocity-level problem with Coulomb friction cones (`solver.rs`): the robot through
 //! its Delassus operator `J D⁻¹ Jᵀ`, each free body it touches ([`ExternalBody`])
 //! through its mass and inertia, so the impulses on robot and body are equal and
 //! opposite.

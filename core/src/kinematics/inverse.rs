@@ -108,7 +108,7 @@ pub fn default_frame(model: &Model) -> usize {
 }
 
 /// The error of pose `actual` from `target` (both in one frame, e.g. the world): the
-/// position error `p* − p` \[m\] and the rotation vector of `R* Rᵀ` [rad], both in
+/// position error `p* − p` \[m\] and the rotation vector of `R* Rᵀ` \[rad\], both in
 /// that frame's axes.
 pub fn pose_error(target: &Transform, actual: &Transform) -> (Vector3<f64>, Vector3<f64>) {
     (target.translation - actual.translation, rotation_log(&(target.rotation * actual.rotation.transpose())))
@@ -123,7 +123,7 @@ pub fn within_limits(model: &Model, q: &DVector<f64>, slack: f64) -> bool {
     })
 }
 
-/// The configuration reaching pose `target` [world] with frame `frame`, from `q_start`
+/// The configuration reaching pose `target` (world) with frame `frame`, from `q_start`
 /// and then from `options.starts − 1` random starts within the limits; the first
 /// start that converges wins. Joint limits (`lower < upper`, enforced or not) are
 /// always kept.

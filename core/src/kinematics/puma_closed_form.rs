@@ -75,7 +75,7 @@ impl PumaConfiguration {
     }
 }
 
-/// The lengths of a Puma-560-like arm [m] (standard DH, the Toolbox's names): twists
+/// The lengths of a Puma-560-like arm \[m\] (standard DH, the Toolbox's names): twists
 /// (π/2, 0, −π/2, π/2, −π/2, 0), a₁ = a₄ = a₅ = a₆ = 0, d₂ = d₅ = d₆ = 0, no offsets.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PumaGeometry {

@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-/// The rotation vector ω [rad] of the rotation matrix `r` (`r = exp([ω]×)`,
+/// The rotation vector ω \[rad\] of the rotation matrix `r` (`r = exp([ω]×)`,
 /// |ω| ≤ π): the angle from `atan2(sin θ, cos θ)`, accurate to rounding near 0, and
 /// the axis from the symmetric part of `r` near π.
 pub fn rotation_log(r: &Matrix3<f64>) -> Vector3<f64> {

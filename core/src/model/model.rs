@@ -115,7 +115,7 @@ impl Model {
     ///
     /// # Panics
     /// When `actuators` does not have one entry per joint (spherical and free-flyer
-    /// joints take theirs too, and [`crate::Simulator::new`] refuses one that is not ideal).
+    /// joints take theirs too, and [`crate::simulate::Simulator::new`] refuses one that is not ideal).
     pub fn with_actuators(&self, actuators: &[crate::actuator::Actuator]) -> Model {
         assert_eq!(actuators.len(), self.n_joints(), "one actuator per joint");
         let mut model = self.clone();

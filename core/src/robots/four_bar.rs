@@ -48,8 +48,8 @@ pub fn bar(length: f64) -> SpatialInertia {
     )
 }
 
-/// The joint angles [rad] (`crank`, `coupler`, `rocker`) that close the loop at crank
-/// angle `crank` [rad], with the coupler above the line from A to D (the assembly the
+/// The joint angles \[rad\] (`crank`, `coupler`, `rocker`) that close the loop at crank
+/// angle `crank` \[rad\], with the coupler above the line from A to D (the assembly the
 /// default pose shows); `None` when the bars cannot reach.
 pub fn closed_pose(crank: f64) -> Option<DVector<f64>> {
     let [d, a, b, c] = LENGTHS;
