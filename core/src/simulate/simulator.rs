@@ -1,8 +1,8 @@
 //! The simulator: commands in, motion out, one fixed output step at a time.
 
-use nalgebra::DVector;
 use std::sync::Arc;
 
+use nalgebra::DVector;
 use thiserror::Error;
 
 use super::command::{Command, Controller, Gains};
