@@ -30,7 +30,8 @@ pub struct RobotSimulation {
     state: SimState,
     /// The state before the current step, to undo a step that diverged.
     previous: SimState,
-    /// Forward kinematics of `state` for the link entities (`x_world_body`).
+    /// Forward kinematics of `state` for the link entities: only `x_world_body` is kept
+    /// current (a step copies it from the workspace that computed it).
     data: Data,
     /// Settings kept to rebuild the simulator when the step or the integrator changes.
     controller: Option<(Controller, Vec<Gains>)>,
@@ -200,7 +201,7 @@ impl RobotSimulation {
                 return;
             }
         }
-        self.end_step();
+        self.end_step(Some(workspace));
     }
 
     /// Starts a fixed step of core steps of `dt` \[s\] with `integrator` (rebuilding
@@ -261,14 +262,23 @@ impl RobotSimulation {
         false
     }
 
-    /// Ends a fixed step begun by [`Self::begin_step`] (unless the robot stopped in it).
-    pub(crate) fn end_step(&mut self) {
+    /// Ends a fixed step begun by [`Self::begin_step`] (unless the robot stopped in it):
+    /// forward kinematics of the new state, in `workspace`'s buffers when there is one
+    /// (already in the thread's cache; the world poses are then copied to the robot's).
+    pub(crate) fn end_step(&mut self, workspace: Option<&mut Workspace>) {
         if self.failure.is_some() {
             return;
         }
         self.steps += 1;
         // Here rather than in Writeback: the state is still in the cache.
-        self.update_kinematics();
+        match workspace {
+            Some(workspace) => {
+                let data = workspace.data_mut();
+                lagrange::forward_kinematics(self.simulator.model(), data, &self.state.q);
+                self.data.x_world_body.copy_from_slice(&data.x_world_body);
+            }
+            None => self.update_kinematics(),
+        }
     }
 
     /// A failure not reported yet, marked as reported.

@@ -73,7 +73,7 @@ pub(crate) fn step_robots(
         world.end_step();
     }
     for mut sim in &mut robots {
-        sim.end_step();
+        sim.end_step(None);
     }
 }
 

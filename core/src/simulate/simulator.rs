@@ -454,7 +454,7 @@ impl Simulator {
         std::mem::swap(&mut self.work, &mut workspace.work);
         let result = self.step(state);
         std::mem::swap(&mut self.work, &mut workspace.work);
-        self.work.copy_outputs_from(&workspace.work);
+        self.work.copy_outputs_from(&workspace.work, self.config.model.has_constraints());
         result
     }
 

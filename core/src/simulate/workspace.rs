@@ -5,6 +5,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::layout::Layout;
 use super::rhs::Scratch;
+use crate::data::Data;
 use crate::model::Model;
 
 /// Every buffer a step writes; nothing in it outlives the step (the state, the
@@ -55,16 +56,19 @@ impl Work {
     }
 
     /// Copies what the simulator's accessors read after a step (torques, friction,
-    /// accelerations, currents, the closures' forces and multipliers) from `other`.
-    pub fn copy_outputs_from(&mut self, other: &Work) {
+    /// accelerations, currents and, for a model with closures or couplings, their
+    /// forces and multipliers; without, those stay zero in both) from `other`.
+    pub fn copy_outputs_from(&mut self, other: &Work, constrained: bool) {
         let (to, from) = (&mut self.scratch, &other.scratch);
         to.tau.copy_from(&from.tau);
         to.friction.copy_from(&from.friction);
         to.qdd.copy_from(&from.qdd);
         to.current.copy_from(&from.current);
-        let (to, from) = (&mut to.data.constraints, &from.data.constraints);
-        to.forces.copy_from(&from.forces);
-        to.multipliers.copy_from(&from.multipliers);
+        if constrained {
+            let (to, from) = (&mut to.data.constraints, &from.data.constraints);
+            to.forces.copy_from(&from.forces);
+            to.multipliers.copy_from(&from.multipliers);
+        }
     }
 }
 
@@ -112,5 +116,12 @@ impl Workspace {
     /// Whether simulators of `model` can step in this workspace.
     pub fn fits(&self, model: &Model) -> bool {
         self.shape == Shape::of(model)
+    }
+
+    /// The workspace's dynamics buffers, free for any algorithm between steps (a step
+    /// overwrites them): forward kinematics after a step, say, in memory that is already
+    /// in the thread's cache.
+    pub fn data_mut(&mut self) -> &mut Data {
+        &mut self.work.scratch.data
     }
 }
