@@ -27,7 +27,11 @@ export WGPU_BACKEND=vulkan
 mkdir -p "$out"
 
 start=$(date +%s)
-cargo build -p lagrange_demos --bins --example png_check
+# The whole workspace's binaries and examples (the demos and png_check among them): the
+# features unify as in `cargo test --workspace`, so after the tests this builds nothing
+# (`-p lagrange_demos` alone leaves out the CLI's image crate, which turns on byteorder's
+# std, and rebuilds heapless, rstar, parry3d, rapier3d and all above them).
+cargo build --workspace --bins --examples
 bin=target/debug
 echo "render check: built in $(( $(date +%s) - start )) s"
 
