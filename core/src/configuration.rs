@@ -221,27 +221,30 @@ fn log3(r: &UnitQuaternion<f64>) -> Vector3<f64> {
 
 /// SO(3)'s left Jacobian `V(ω) = I + (1 − cos θ)/θ² ω̂ + (θ − sin θ)/θ³ ω̂²`: the
 /// translation of `exp` on SE(3) is `V(ω) ρ`.
+///
+/// Both coefficients cancel catastrophically as θ → 0 (the direct quotients lose
+/// ε/θ² of their value: 1e-8 at θ = 1e-4), so below θ = 0.1 they are Taylor series
+/// (truncated below 1e-18 of their value) and above it `1 − cos θ = 2 sin²(θ/2)`.
 fn left_jacobian(omega: &Vector3<f64>) -> Matrix3<f64> {
     let theta2 = omega.norm_squared();
-    let (a, b) = if theta2 < 1e-8 {
-        (0.5 - theta2 / 24.0, 1.0 / 6.0 - theta2 / 120.0)
+    let (a, b) = if theta2 < 1e-2 {
+        let t2 = theta2;
+        (
+            0.5 - t2 / 24.0 * (1.0 - t2 / 30.0 * (1.0 - t2 / 56.0 * (1.0 - t2 / 90.0))),
+            1.0 / 6.0 - t2 / 120.0 * (1.0 - t2 / 42.0 * (1.0 - t2 / 72.0 * (1.0 - t2 / 110.0))),
+        )
     } else {
         let theta = theta2.sqrt();
-        ((1.0 - theta.cos()) / theta2, (theta - theta.sin()) / (theta2 * theta))
+        let half_sin = (0.5 * theta).sin();
+        (2.0 * half_sin * half_sin / theta2, (theta - theta.sin()) / (theta2 * theta))
     };
     let w = skew(omega);
     Matrix3::identity() + w * a + w * w * b
 }
 
-/// `V(ω)⁻¹ = I − ½ ω̂ + (1 − θ sin θ / (2 (1 − cos θ)))/θ² ω̂²`.
+/// `V(ω)⁻¹ = I − ½ ω̂ + c ω̂²`, the same `c(θ)` as SO(3)'s `dexp⁻¹` ([`RotationRate`]).
 fn left_jacobian_inverse(omega: &Vector3<f64>) -> Matrix3<f64> {
-    let theta2 = omega.norm_squared();
-    let c = if theta2 < 1e-6 {
-        1.0 / 12.0 + theta2 / 720.0
-    } else {
-        let theta = theta2.sqrt();
-        (1.0 - theta * theta.sin() / (2.0 * (1.0 - theta.cos()))) / theta2
-    };
+    let c = RotationRate::new(omega).c;
     let w = skew(omega);
     Matrix3::identity() - w * 0.5 + w * w * c
 }

@@ -139,3 +139,24 @@ fn dexp_inverse_is_the_rate_of_the_displacement() {
         assert_close(rate.as_slice(), fd.as_slice(), 1e-8, "dexp⁻¹(u) v");
     });
 }
+
+#[test]
+fn small_rotations_integrate_and_difference_without_cancellation() {
+    // A lone free body: q ⊕ (ρ, ω) with ω = θ z and ρ = x moves the origin to
+    // V(ω) ρ = (sin θ / θ, (1 − cos θ) / θ, 0) (1 − cos θ written 2 sin²(θ/2), exact
+    // to rounding). The closed forms of V and V⁻¹ cancel as θ → 0 (to 1e-8 at θ = 1e-4);
+    // both directions must stay at rounding level across the switch to their series.
+    let mut b = ModelBuilder::new("brick");
+    b.add_link("brick", SpatialInertia::from_mass_com_inertia(1.0, Vector3::zeros(), nalgebra::Matrix3::identity()));
+    b.floating_base(true);
+    let model = b.build().unwrap();
+    let q0 = neutral(&model);
+    for theta in [1e-7, 1e-5, 2e-4, 1e-3, 0.02, 0.099, 0.101, 0.5, 2.0] {
+        let v = DVector::from_row_slice(&[1.0, 0.0, 0.0, 0.0, 0.0, theta]);
+        let q1 = plus(&model, &q0, &v);
+        let half: f64 = (0.5 * theta).sin();
+        let expected = [theta.sin() / theta, 2.0 * half * half / theta, 0.0];
+        assert_close(&q1.as_slice()[..3], &expected, 1e-15, &format!("origin of q ⊕ v at θ = {theta}"));
+        assert_close(minus(&model, &q1, &q0).as_slice(), v.as_slice(), 1e-15, &format!("(q ⊕ v) ⊖ q at θ = {theta}"));
+    }
+}

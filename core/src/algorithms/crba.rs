@@ -25,8 +25,6 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
     prepare(model, data, q);
     let nv = model.nv();
     let mass = data.mass_matrix.as_mut_slice();
-    // Joints on different branches do not couple: those entries stay zero.
-    mass.fill(0.0);
     for i in (1..model.n_bodies()).rev() {
         let joint_i = model.joint(i);
         let columns = block(model, i);
@@ -37,11 +35,18 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
         }
         for c in columns {
             let s = data.s_world[c];
-            // Entry (k, c) below the diagonal and its mirror (c, k), column-major.
-            for (k, f) in (c..subtree_end).zip(&data.composite_force[c..subtree_end]) {
+            // Entry (c + j, c) of column c (column-major, contiguous from the diagonal)
+            // and its mirror (c, c + j), for the subtree's coordinates; zeros after them
+            // (joints on other branches do not couple).
+            let diagonal = c * nv + c;
+            for (j, f) in data.composite_force[c..subtree_end].iter().enumerate() {
                 let entry = s.dot(f);
-                mass[c * nv + k] = entry;
-                mass[k * nv + c] = entry;
+                mass[diagonal + j] = entry;
+                mass[diagonal + j * nv] = entry;
+            }
+            for j in subtree_end - c..nv - c {
+                mass[diagonal + j] = 0.0;
+                mass[diagonal + j * nv] = 0.0;
             }
         }
         if joint_i.kind.is_scalar() {

@@ -30,7 +30,7 @@ pub(crate) fn forward_kinematics_support(model: &Model, data: &mut Data, q: &DVe
 
 /// Writes body `i`'s `data.x_parent_body` and `data.x_world_body` at `q` (its parent's
 /// world pose must be current).
-#[inline]
+#[inline(always)]
 pub(crate) fn place_body(model: &Model, data: &mut Data, q: &DVector<f64>, i: usize) {
     let x_parent_body = placement(model, q, i);
     data.x_parent_body[i] = x_parent_body;
@@ -38,7 +38,7 @@ pub(crate) fn place_body(model: &Model, data: &mut Data, q: &DVector<f64>, i: us
 }
 
 /// Pose of body `i` in its parent body at configuration `q`.
-#[inline]
+#[inline(always)]
 pub(crate) fn placement(model: &Model, q: &DVector<f64>, i: usize) -> Transform {
     let joint = model.joint(i);
     let iq = model.idx_q(i - 1);

@@ -145,11 +145,11 @@ impl Joint {
     /// The pose of the moved body in the parent body at the joint's own `nq`
     /// coordinates `q`: `x_parent_joint · x_placement_joint(q)`. One sine and cosine per
     /// revolute joint; axis-aligned axes take [`Transform::rotated_about`]'s fast path.
-    #[inline]
+    #[inline(always)]
     pub fn x_parent_body(&self, q: &[f64]) -> Transform {
         match self.kind {
             JointKind::Revolute | JointKind::Continuous => {
-                let (s, c) = q[0].sin_cos();
+                let (s, c) = libm::sincos(q[0]);
                 self.x_parent_joint.rotated_about(&self.axis, s, c)
             }
             JointKind::Prismatic => {
@@ -179,7 +179,7 @@ impl Joint {
     /// body's pose in a frame `a`): `x_a_body.act_motion(&self.subspace_column(c))`, without
     /// the products by the column's zero half (a revolute column is `(R k, p × R k)`, a
     /// prismatic one `(0, R k)`).
-    #[inline]
+    #[inline(always)]
     pub fn subspace_column_in(&self, x_a_body: &Transform, c: usize) -> Motion {
         match self.kind {
             JointKind::Revolute | JointKind::Continuous => {

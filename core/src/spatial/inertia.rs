@@ -60,7 +60,7 @@ impl SpatialInertia {
     /// so with `g = h' + c` the diagonal gains `t·g − tᵢ gᵢ` and entry (i, j) loses
     /// `cᵢ tⱼ + tᵢ h'ⱼ`: one rotation of a symmetric matrix and twelve products, no
     /// 6 × 6 products.
-    #[inline]
+    #[inline(always)]
     pub fn transformed(&self, x_a_b: &Transform) -> SpatialInertia {
         let r = &x_a_b.rotation;
         let t = x_a_b.translation;

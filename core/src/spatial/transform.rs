@@ -63,20 +63,25 @@ impl Transform {
     /// in `b`: the pose of a frame turned about `axis` from `b`. An axis along ±x, ±y or
     /// ±z (most URDF joints) mixes two columns of the rotation (12 products instead of 27
     /// for the general Rodrigues matrix and the 3 × 3 product).
-    #[inline]
+    #[inline(always)]
     pub fn rotated_about(&self, axis: &Unit<Vector3<f64>>, sin: f64, cos: f64) -> Transform {
         let r = &self.rotation;
-        let (r0, r1, r2) = (r.column(0).into_owned(), r.column(1).into_owned(), r.column(2).into_owned());
         let k = axis.as_ref();
+        // Columns a and b turned by the angle in their plane: (a cos + b s, b cos − a s).
+        let turn = |a: usize, b: usize, s: f64| {
+            let mut m = *r;
+            for row in 0..3 {
+                m[(row, a)] = r[(row, a)] * cos + r[(row, b)] * s;
+                m[(row, b)] = r[(row, b)] * cos - r[(row, a)] * s;
+            }
+            m
+        };
         let rotation = if k.x == 0.0 && k.y == 0.0 {
-            let s = sin * k.z;
-            Matrix3::from_columns(&[r0 * cos + r1 * s, r1 * cos - r0 * s, r2])
+            turn(0, 1, sin * k.z)
         } else if k.y == 0.0 && k.z == 0.0 {
-            let s = sin * k.x;
-            Matrix3::from_columns(&[r0, r1 * cos + r2 * s, r2 * cos - r1 * s])
+            turn(1, 2, sin * k.x)
         } else if k.x == 0.0 && k.z == 0.0 {
-            let s = sin * k.y;
-            Matrix3::from_columns(&[r0 * cos - r2 * s, r1, r2 * cos + r0 * s])
+            turn(2, 0, sin * k.y)
         } else {
             r * rodrigues(k, sin, cos)
         };
