@@ -32,6 +32,7 @@ pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
 /// columns `data.s_world` and its own spatial inertia `data.composite_world[i]` in world
 /// axes, about the world origin (not yet summed over subtrees: see
 /// [`accumulate_composites`]).
+#[inline(always)]
 pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
     check::configuration(model, q);
     for i in 1..model.n_bodies() {

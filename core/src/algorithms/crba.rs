@@ -12,7 +12,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::christoffel::prepare;
+use super::christoffel::world_bodies;
 use super::kinematics::block;
 use crate::data::Data;
 use crate::model::Model;
@@ -22,7 +22,7 @@ use crate::model::Model;
 /// [`crate::forward_kinematics`] for `q`; also fills `data.s_world` and
 /// `data.composite_world` (the subtrees' composite inertias, world axes).
 pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMatrix<f64> {
-    prepare(model, data, q);
+    world_bodies(model, data, q);
     let nv = model.nv();
     let mass = data.mass_matrix.as_mut_slice();
     for i in (1..model.n_bodies()).rev() {
@@ -52,6 +52,12 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
         if joint_i.kind.is_scalar() {
             let v = model.idx_v(i - 1);
             mass[v * nv + v] += joint_i.actuator.armature();
+        }
+        // Body i's subtree is complete: it joins its parent's composite (world axes, a sum).
+        let p = model.parent(i);
+        if p != 0 {
+            let sub = data.composite_world[i];
+            data.composite_world[p] += sub;
         }
     }
     &data.mass_matrix

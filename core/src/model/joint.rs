@@ -183,10 +183,10 @@ impl Joint {
     pub fn subspace_column_in(&self, x_a_body: &Transform, c: usize) -> Motion {
         match self.kind {
             JointKind::Revolute | JointKind::Continuous => {
-                let angular = x_a_body.rotation * self.axis.into_inner();
+                let angular = rotate_axis(&x_a_body.rotation, &self.axis);
                 Motion::new(angular, x_a_body.translation.cross(&angular))
             }
-            JointKind::Prismatic => Motion::new(Vector3::zeros(), x_a_body.rotation * self.axis.into_inner()),
+            JointKind::Prismatic => Motion::new(Vector3::zeros(), rotate_axis(&x_a_body.rotation, &self.axis)),
             JointKind::Spherical | JointKind::FreeFlyer => x_a_body.act_motion(&self.subspace_column(c)),
         }
     }
@@ -222,6 +222,17 @@ impl Joint {
                 out[3..6].copy_from_slice(f.torque.as_slice());
             }
         }
+    }
+}
+
+/// `r k` for a unit axis `k`: a column of `r` (scaled by ±1) when `k` is along x, y or z.
+#[inline(always)]
+fn rotate_axis(r: &nalgebra::Matrix3<f64>, k: &Unit<Vector3<f64>>) -> Vector3<f64> {
+    match (k.x, k.y, k.z) {
+        (0.0, 0.0, z) => r.column(2) * z,
+        (x, 0.0, 0.0) => r.column(0) * x,
+        (0.0, y, 0.0) => r.column(1) * y,
+        _ => r * k.as_ref(),
     }
 }
 

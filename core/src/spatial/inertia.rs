@@ -22,28 +22,33 @@ pub struct SpatialInertia {
 
 impl SpatialInertia {
     /// The inertia of nothing.
+    #[inline]
     pub fn zero() -> Self {
         Self::default()
     }
 
     /// A body of `mass` \[kg\] with its centre of mass at `com` \[m\] and the rotational
     /// inertia `inertia_com` [kg m²] about the centre of mass, all in this frame's axes.
+    #[inline]
     pub fn from_mass_com_inertia(mass: f64, com: Vector3<f64>, inertia_com: Matrix3<f64>) -> Self {
         let first_moment = com * mass;
         Self { mass, first_moment, inertia_origin: inertia_com + steiner(mass, &com) }
     }
 
     /// \[m\] centre of mass in this frame (the origin for a massless body).
+    #[inline]
     pub fn com(&self) -> Vector3<f64> {
         if self.mass > 0.0 { self.first_moment / self.mass } else { Vector3::zeros() }
     }
 
     /// [kg m²] rotational inertia about the centre of mass, in this frame's axes.
+    #[inline]
     pub fn inertia_com(&self) -> Matrix3<f64> {
         if self.mass > 0.0 { self.inertia_origin - steiner(self.mass, &self.com()) } else { self.inertia_origin }
     }
 
     /// The momentum `I · v` of a body moving with velocity `v` (same frame).
+    #[inline]
     pub fn mul_motion(&self, v: &Motion) -> Force {
         Force {
             force: v.linear * self.mass - self.first_moment.cross(&v.angular),
@@ -80,6 +85,7 @@ impl SpatialInertia {
     }
 
     /// The 6 × 6 matrix mapping `[angular; linear]` motion to `[torque; force]` momentum.
+    #[inline]
     pub fn to_matrix(&self) -> Matrix6<f64> {
         let h = skew(&self.first_moment);
         let mut m = Matrix6::zeros();
@@ -93,6 +99,7 @@ impl SpatialInertia {
 
 impl std::ops::Add for SpatialInertia {
     type Output = SpatialInertia;
+    #[inline]
     fn add(self, rhs: SpatialInertia) -> SpatialInertia {
         SpatialInertia {
             mass: self.mass + rhs.mass,
@@ -103,6 +110,7 @@ impl std::ops::Add for SpatialInertia {
 }
 
 impl std::ops::AddAssign for SpatialInertia {
+    #[inline]
     fn add_assign(&mut self, rhs: SpatialInertia) {
         self.mass += rhs.mass;
         self.first_moment += rhs.first_moment;
@@ -121,6 +129,7 @@ fn rotate_symmetric(r: &Matrix3<f64>, a: &Matrix3<f64>) -> Matrix3<f64> {
 }
 
 /// The parallel-axis term `m (pᵀp 𝟙 − p pᵀ)` of the chapter's (5.8) [kg m²].
+#[inline]
 pub fn steiner(mass: f64, p: &Vector3<f64>) -> Matrix3<f64> {
     (Matrix3::identity() * p.norm_squared() - p * p.transpose()) * mass
 }

@@ -20,16 +20,19 @@ pub struct Motion {
 
 impl Motion {
     /// A motion from its angular and linear parts.
+    #[inline]
     pub fn new(angular: Vector3<f64>, linear: Vector3<f64>) -> Self {
         Self { angular, linear }
     }
 
     /// The zero motion.
+    #[inline]
     pub fn zero() -> Self {
         Self::default()
     }
 
     /// Featherstone's motion cross product `self ×m other` (*RBDA* eq. 2.31).
+    #[inline]
     pub fn cross(&self, other: &Motion) -> Motion {
         Motion {
             angular: self.angular.cross(&other.angular),
@@ -38,6 +41,7 @@ impl Motion {
     }
 
     /// Featherstone's force cross product `self ×f force` (*RBDA* eq. 2.32).
+    #[inline]
     pub fn cross_force(&self, force: &Force) -> Force {
         Force {
             force: self.angular.cross(&force.force),
@@ -46,21 +50,25 @@ impl Motion {
     }
 
     /// The power pairing `self · force` \[W\] (or \[J\] for an impulse).
+    #[inline]
     pub fn dot(&self, force: &Force) -> f64 {
         self.angular.dot(&force.torque) + self.linear.dot(&force.force)
     }
 
     /// `[angular; linear]` as a 6-vector (Featherstone's ordering).
+    #[inline]
     pub fn to_vector(&self) -> Vector6<f64> {
         Vector6::new(self.angular.x, self.angular.y, self.angular.z, self.linear.x, self.linear.y, self.linear.z)
     }
 
     /// The inverse of [`Self::to_vector`].
+    #[inline]
     pub fn from_vector(v: &Vector6<f64>) -> Self {
         Self::new(v.fixed_rows::<3>(0).into(), v.fixed_rows::<3>(3).into())
     }
 
     /// The motion scaled by `s`.
+    #[inline]
     pub fn scale(&self, s: f64) -> Motion {
         Motion::new(self.angular * s, self.linear * s)
     }
@@ -68,6 +76,7 @@ impl Motion {
 
 impl std::ops::Add for Motion {
     type Output = Motion;
+    #[inline]
     fn add(self, rhs: Motion) -> Motion {
         Motion::new(self.angular + rhs.angular, self.linear + rhs.linear)
     }
@@ -75,6 +84,7 @@ impl std::ops::Add for Motion {
 
 impl std::ops::Sub for Motion {
     type Output = Motion;
+    #[inline]
     fn sub(self, rhs: Motion) -> Motion {
         Motion::new(self.angular - rhs.angular, self.linear - rhs.linear)
     }
@@ -82,6 +92,7 @@ impl std::ops::Sub for Motion {
 
 impl std::ops::Neg for Motion {
     type Output = Motion;
+    #[inline]
     fn neg(self) -> Motion {
         Motion::new(-self.angular, -self.linear)
     }

@@ -18,6 +18,7 @@ pub struct Transform {
 }
 
 impl Default for Transform {
+    #[inline]
     fn default() -> Self {
         Self::identity()
     }
@@ -25,33 +26,39 @@ impl Default for Transform {
 
 impl Transform {
     /// The identity: `b` coincides with `a`.
+    #[inline]
     pub fn identity() -> Self {
         Self { rotation: Matrix3::identity(), translation: Vector3::zeros() }
     }
 
     /// A transform from a rotation matrix and a translation \[m\].
+    #[inline]
     pub fn new(rotation: Matrix3<f64>, translation: Vector3<f64>) -> Self {
         Self { rotation, translation }
     }
 
     /// A pure translation \[m\].
+    #[inline]
     pub fn from_translation(translation: Vector3<f64>) -> Self {
         Self::new(Matrix3::identity(), translation)
     }
 
     /// A pure rotation of `angle` \[rad\] about the unit `axis`.
+    #[inline]
     pub fn from_axis_angle(axis: &Unit<Vector3<f64>>, angle: f64) -> Self {
         Self::new(axis_angle_matrix(axis, angle), Vector3::zeros())
     }
 
     /// URDF's `origin`: translation `xyz` \[m\] and fixed-axis roll, pitch, yaw \[rad\]
     /// (`R = Rz(yaw) · Ry(pitch) · Rx(roll)`).
+    #[inline]
     pub fn from_xyz_rpy(xyz: Vector3<f64>, rpy: Vector3<f64>) -> Self {
         let rotation = Rotation3::from_euler_angles(rpy.x, rpy.y, rpy.z).into_inner();
         Self::new(rotation, xyz)
     }
 
     /// Composition `x_a_c = x_a_b * x_b_c`.
+    #[inline]
     pub fn compose(&self, x_b_c: &Transform) -> Transform {
         Transform {
             rotation: self.rotation * x_b_c.rotation,
@@ -89,28 +96,33 @@ impl Transform {
     }
 
     /// The inverse `x_b_a` of `x_a_b`.
+    #[inline]
     pub fn inverse(&self) -> Transform {
         let rt = self.rotation.transpose();
         Transform { rotation: rt, translation: -(rt * self.translation) }
     }
 
     /// A point given in `b` \[m\], expressed in `a` \[m\].
+    #[inline]
     pub fn transform_point(&self, p_b: &Vector3<f64>) -> Vector3<f64> {
         self.rotation * p_b + self.translation
     }
 
     /// A point given in `a` \[m\], expressed in `b` \[m\].
+    #[inline]
     pub fn inverse_transform_point(&self, p_a: &Vector3<f64>) -> Vector3<f64> {
         self.rotation.tr_mul(&(p_a - self.translation))
     }
 
     /// A motion expressed in `b` (about `b`'s origin), re-expressed in `a`.
+    #[inline]
     pub fn act_motion(&self, m_b: &Motion) -> Motion {
         let angular = self.rotation * m_b.angular;
         Motion { angular, linear: self.rotation * m_b.linear + self.translation.cross(&angular) }
     }
 
     /// A motion expressed in `a`, re-expressed in `b` (the inverse of [`Self::act_motion`]).
+    #[inline]
     pub fn inverse_act_motion(&self, m_a: &Motion) -> Motion {
         Motion {
             angular: self.rotation.tr_mul(&m_a.angular),
@@ -119,12 +131,14 @@ impl Transform {
     }
 
     /// A force expressed in `b` (moment about `b`'s origin), re-expressed in `a`.
+    #[inline]
     pub fn act_force(&self, f_b: &Force) -> Force {
         let force = self.rotation * f_b.force;
         Force { force, torque: self.rotation * f_b.torque + self.translation.cross(&force) }
     }
 
     /// A force expressed in `a`, re-expressed in `b` (the inverse of [`Self::act_force`]).
+    #[inline]
     pub fn inverse_act_force(&self, f_a: &Force) -> Force {
         Force {
             force: self.rotation.tr_mul(&f_a.force),
@@ -135,12 +149,14 @@ impl Transform {
 
 impl std::ops::Mul for Transform {
     type Output = Transform;
+    #[inline]
     fn mul(self, rhs: Transform) -> Transform {
         self.compose(&rhs)
     }
 }
 
 /// The skew-symmetric matrix `S(v)` with `S(v) w = v × w` (the chapter's (5.1)).
+#[inline]
 pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
 }
@@ -164,6 +180,7 @@ fn rodrigues(k: &Vector3<f64>, s: f64, c: f64) -> Matrix3<f64> {
 }
 
 /// Rodrigues' formula: the rotation by `angle` \[rad\] about the unit `axis`.
+#[inline]
 pub fn axis_angle_matrix(axis: &Unit<Vector3<f64>>, angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     let k = skew(axis);
