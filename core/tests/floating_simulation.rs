@@ -36,7 +36,10 @@ fn internal_torques(sim: &mut Simulator, seed: u64) {
 fn momentum_is_conserved_and_the_centre_of_mass_moves_on_a_line_in_zero_gravity() {
     let model = weightless_tree(7, 8);
     // atol below every state entry's rtol share, so the relative tolerance governs.
-    let dopri = Integrator::DormandPrince { rtol: 1e-12, atol: 1e-14 };
+    // Measured (angular momentum, 10 s): rtol 1e-11 drifts 1.4e-8, 1e-12 1.0e-9, 1e-13
+    // 6.2e-10: the integration error falls with rtol down to a rounding floor near
+    // 5e-10, so this runs at 1e-13, where what remains is rounding, not the method.
+    let dopri = Integrator::DormandPrince { rtol: 1e-13, atol: 1e-15 };
     let mut sim = Simulator::new(model.clone(), dopri, 0.01).unwrap();
     internal_torques(&mut sim, 3);
     let mut state = start(&model, 5);

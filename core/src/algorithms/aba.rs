@@ -114,7 +114,7 @@ fn forward<'a>(
         let v = data.v_world[parent] + v_joint_world;
         data.v_world[i] = v;
         data.aba_c[i] = v.cross(&v_joint_world);
-        let inertia = model.inertia(i).transformed(&x_world);
+        let inertia = model.inertia_in(i, &x_world);
         data.articulated[i] = inertia.to_matrix();
         let mut pa = v.cross_force(&inertia.mul_motion(&v));
         if let Some(f_ext) = f_ext {

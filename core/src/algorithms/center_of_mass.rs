@@ -32,7 +32,7 @@ pub fn center_of_mass_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>)
         return;
     }
     for i in 1..model.n_bodies() {
-        data.composite_world[i] = model.inertia(i).transformed(&data.x_world_body[i]);
+        data.composite_world[i] = model.inertia_in(i, &data.x_world_body[i]);
     }
     for i in (1..model.n_bodies()).rev() {
         // The columns of joint i: its motion carries the whole subtree of body i, whose

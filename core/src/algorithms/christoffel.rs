@@ -43,7 +43,7 @@ pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
         for c in 0..joint.kind.nv() {
             data.s_world[iv + c] = joint.subspace_column_in(&x, c);
         }
-        data.composite_world[i] = model.inertia(i).transformed(&x);
+        data.composite_world[i] = model.inertia_in(i, &x);
     }
 }
 

@@ -5,7 +5,7 @@ use nalgebra::{DVector, Matrix3, Vector3};
 
 use crate::actuator::Coulomb;
 use crate::model::{FrameKind, Model};
-use crate::spatial::SpatialInertia;
+use crate::spatial::{FactoredInertia, SpatialInertia};
 
 /// One of the ten inertial parameters of a body, in the body's frame (the frame of the
 /// joint that moves it), about the body's origin: Pinocchio's dynamic-parameter order
@@ -163,7 +163,11 @@ impl StandardParameters {
         let mut out = model.clone();
         for (p, &value) in self.parameters.iter().zip(theta.iter()) {
             match *p {
-                Parameter::Body { body, which } => set_inertial(&mut out.inertias[body], which, value),
+                Parameter::Body { body, which } => {
+                    let mut inertia = *out.inertias[body].inertia();
+                    set_inertial(&mut inertia, which, value);
+                    out.inertias[body] = FactoredInertia::new(inertia);
+                }
                 Parameter::Joint { dof, which } => {
                     let joint = &mut out.joints[model.dof_body(dof) - 1];
                     let a = &mut joint.actuator;
@@ -194,7 +198,7 @@ impl StandardParameters {
             }
         }
         for body in 1..out.n_bodies() {
-            let inertia = out.inertias[body];
+            let inertia = *out.inertias[body].inertia();
             let own = out.body_names[body].clone();
             for frame in out.frames.iter_mut().filter(|f| f.body == body && f.kind == FrameKind::Link) {
                 frame.inertia = if frame.name == own {

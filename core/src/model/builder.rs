@@ -8,7 +8,7 @@ use thiserror::Error;
 use super::closure::{CouplingSpec, JointCoupling, LoopClosure, LoopSpec};
 use super::{Frame, FrameKind, Joint, JointDynamics, JointKind, Model, PositionLimits};
 use crate::actuator::Actuator;
-use crate::spatial::{SpatialInertia, Transform};
+use crate::spatial::{FactoredInertia, SpatialInertia, Transform};
 
 /// What a joint given to the builder does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -365,7 +365,7 @@ impl ModelBuilder {
             dof_body: Vec::new(),
             nq: 0,
             body_names: vec![self.links[root].0.clone()],
-            inertias: vec![SpatialInertia::zero()],
+            inertias: vec![FactoredInertia::new(SpatialInertia::zero())],
             frames: Vec::new(),
             loops: Vec::new(),
             couplings: Vec::new(),
@@ -388,7 +388,7 @@ impl ModelBuilder {
             let joint_frame = via.map(|_| model.frames.len() - 1);
             visited[link] = true;
             let (name, inertia) = &self.links[link];
-            model.inertias[body] += inertia.transformed(&x_body_link);
+            model.inertias[body].add(inertia.transformed(&x_body_link));
             let link_frame = model.frames.len();
             model.frames.push(Frame {
                 name: name.clone(),
@@ -510,7 +510,7 @@ impl ModelBuilder {
         let body = model.parents.len();
         model.parents.push(parent_body);
         model.body_names.push(spec.child.clone());
-        model.inertias.push(SpatialInertia::zero());
+        model.inertias.push(FactoredInertia::new(SpatialInertia::zero()));
         model.joints.push(joint);
         model.frames.push(Frame {
             name: spec.name.clone(),
@@ -692,7 +692,7 @@ fn validate_multi_dof(joint: &Joint) -> Result<(), BuildError> {
 pub(crate) fn validate_model(model: &Model) -> Result<(), BuildError> {
     finite("the gravity".into(), model.gravity.as_slice())?;
     for (name, inertia) in model.body_names.iter().zip(&model.inertias) {
-        check_inertia(name, inertia)?;
+        check_inertia(name, inertia.inertia())?;
     }
     model.joints.iter().try_for_each(validate_joint)
 }

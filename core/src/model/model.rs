@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 
 use super::{Frame, FrameKind, Joint, JointCoupling, LoopClosure};
-use crate::spatial::SpatialInertia;
+use crate::spatial::{FactoredInertia, SpatialInertia, Transform};
 
 /// A robot as a tree of rigid bodies, constant after [`crate::ModelBuilder::build`].
 ///
@@ -29,7 +29,7 @@ pub struct Model {
     pub(crate) dof_body: Vec<usize>,
     pub(crate) nq: usize,
     pub(crate) body_names: Vec<String>,
-    pub(crate) inertias: Vec<SpatialInertia>,
+    pub(crate) inertias: Vec<FactoredInertia>,
     pub(crate) frames: Vec<Frame>,
     pub(crate) loops: Vec<LoopClosure>,
     pub(crate) couplings: Vec<JointCoupling>,
@@ -162,7 +162,11 @@ impl Model {
         let p_parent = self.joint(body).x_parent_joint.transform_point(&position);
         let mut model = self.clone();
         if parent != 0 {
-            model.inertias[parent] += SpatialInertia::from_mass_com_inertia(mass, p_parent, nalgebra::Matrix3::zeros());
+            model.inertias[parent].add(SpatialInertia::from_mass_com_inertia(
+                mass,
+                p_parent,
+                nalgebra::Matrix3::zeros(),
+            ));
         }
         model
     }
@@ -298,7 +302,15 @@ impl Model {
     /// joints included. Body 0 holds what is welded to the world.
     #[inline]
     pub fn inertia(&self, i: usize) -> &SpatialInertia {
-        &self.inertias[i]
+        self.inertias[i].inertia()
+    }
+
+    /// Body `i`'s inertia re-expressed through `x_a_body` (its world pose, say): equal to
+    /// `inertia(i).transformed(x_a_body)` up to rounding, with the rotation factored
+    /// when the model was built ([`FactoredInertia`]).
+    #[inline(always)]
+    pub(crate) fn inertia_in(&self, i: usize, x_a_body: &Transform) -> SpatialInertia {
+        self.inertias[i].transformed(x_a_body)
     }
 
     /// Every frame: links, moving joints and fixed joints.
@@ -317,11 +329,11 @@ impl Model {
 
     /// \[kg\] mass of the moving bodies.
     pub fn moving_mass(&self) -> f64 {
-        self.inertias[1..].iter().map(|i| i.mass).sum()
+        self.inertias[1..].iter().map(|i| i.inertia().mass).sum()
     }
 
     /// \[kg\] mass of everything, including links welded to the world.
     pub fn total_mass(&self) -> f64 {
-        self.inertias.iter().map(|i| i.mass).sum()
+        self.inertias.iter().map(|i| i.inertia().mass).sum()
     }
 }

@@ -67,14 +67,20 @@ impl SpatialInertia {
     /// 6 × 6 products.
     #[inline(always)]
     pub fn transformed(&self, x_a_b: &Transform) -> SpatialInertia {
-        let r = &x_a_b.rotation;
+        let rotated = rotate_symmetric(&x_a_b.rotation, &self.inertia_origin);
+        self.translated_after_rotation(x_a_b, rotated)
+    }
+
+    /// [`Self::transformed`] given `R Ī Rᵀ` (`rotated`, the rotational inertia about
+    /// the origin turned into `a`'s axes): the first moment and the translation terms.
+    #[inline(always)]
+    pub(crate) fn translated_after_rotation(&self, x_a_b: &Transform, rotated: Matrix3<f64>) -> SpatialInertia {
         let t = x_a_b.translation;
         let m = self.mass;
-        let h = r * self.first_moment;
+        let h = x_a_b.rotation * self.first_moment;
         let c = h + t * m;
         let g = h + c;
         let tg = t.dot(&g);
-        let rotated = rotate_symmetric(r, &self.inertia_origin);
         let xx = rotated[(0, 0)] + tg - t.x * g.x;
         let yy = rotated[(1, 1)] + tg - t.y * g.y;
         let zz = rotated[(2, 2)] + tg - t.z * g.z;

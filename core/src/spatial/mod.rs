@@ -3,11 +3,13 @@
 //! [`Motion`] and [`Force`] are distinct types; a [`Transform`] `x_a_b` moves both
 //! from frame `b` to frame `a`; a [`SpatialInertia`] maps a velocity to a momentum.
 
+mod factored_inertia;
 mod force;
 mod inertia;
 mod motion;
 mod transform;
 
+pub(crate) use factored_inertia::FactoredInertia;
 pub use force::Force;
 pub use inertia::{SpatialInertia, steiner};
 pub use motion::Motion;
