@@ -1,6 +1,7 @@
 //! Preallocated working memory for the algorithms.
 
 use nalgebra::{DMatrix, DVector, Matrix6, Matrix6xX, Vector6};
+use wide::f64x2;
 
 use crate::model::Model;
 use crate::spatial::{Force, Motion, SpatialInertia, Transform};
@@ -68,9 +69,11 @@ pub struct Data {
     /// Motion-subspace columns in world axes (about the world origin), one per velocity
     /// coordinate: [`crate::crba`], [`crate::aba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub s_world: Vec<Motion>,
-    /// [N s, N m s] the momentum Iᶜ S of each velocity coordinate's column moving its
-    /// body's subtree, world axes: [`crate::crba`].
-    pub(crate) composite_force: Vec<Force>,
+    /// [N m s, N s] the momentum Iᶜ S of each velocity coordinate's column moving its
+    /// body's subtree, world axes, stored `[torque; force]` in three lane pairs (a
+    /// motion's `[angular; linear]` order, so that S · Iᶜ S is three two-lane products):
+    /// [`crate::crba`].
+    pub(crate) composite_force: Vec<[f64x2; 3]>,
     /// Composite inertias of the subtrees in world axes (about the world origin):
     /// [`crate::crba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub composite_world: Vec<SpatialInertia>,
@@ -123,7 +126,7 @@ impl Data {
             jacobian: Matrix6xX::zeros(nv),
             jacobian_dot: Matrix6xX::zeros(nv),
             s_world: vec![Motion::zero(); nv],
-            composite_force: vec![Force::zero(); nv],
+            composite_force: vec![[f64x2::ZERO; 3]; nv],
             composite_world: vec![SpatialInertia::zero(); nb],
             s_dot_world: vec![Motion::zero(); nv],
             coriolis_composite: vec![Default::default(); nb],

@@ -16,6 +16,8 @@ use super::christoffel::world_bodies;
 use super::kinematics::block;
 use crate::data::Data;
 use crate::model::Model;
+use crate::spatial::{Force, Motion};
+use wide::f64x2;
 
 /// The mass matrix D(q) [kg m², kg m, kg] (full, symmetric, the joints' armatures
 /// r² I_m on its diagonal), written to `data.mass_matrix`. Runs
@@ -31,16 +33,16 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
         let subtree_end = model.subtree_end_v(i);
         let composite = &data.composite_world[i];
         for c in columns.clone() {
-            data.composite_force[c] = composite.mul_motion(&data.s_world[c]);
+            data.composite_force[c] = force_lanes(&composite.mul_motion(&data.s_world[c]));
         }
         for c in columns {
-            let s = data.s_world[c];
+            let s = motion_lanes(&data.s_world[c]);
             // Entry (c + j, c) of column c (column-major, contiguous from the diagonal)
             // and its mirror (c, c + j), for the subtree's coordinates; zeros after them
             // (joints on other branches do not couple).
             let diagonal = c * nv + c;
             for (j, f) in data.composite_force[c..subtree_end].iter().enumerate() {
-                let entry = s.dot(f);
+                let entry = dot_lanes(&s, f);
                 mass[diagonal + j] = entry;
                 mass[diagonal + j * nv] = entry;
             }
@@ -61,4 +63,24 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
         }
     }
     &data.mass_matrix
+}
+
+/// `[angular; linear]` in lane pairs.
+#[inline(always)]
+fn motion_lanes(m: &Motion) -> [f64x2; 3] {
+    let (w, v) = (&m.angular, &m.linear);
+    [f64x2::from_array([w.x, w.y]), f64x2::from_array([w.z, v.x]), f64x2::from_array([v.y, v.z])]
+}
+
+/// `[torque; force]` in lane pairs: each entry meets its [`motion_lanes`] partner.
+#[inline(always)]
+fn force_lanes(f: &Force) -> [f64x2; 3] {
+    let (t, n) = (&f.torque, &f.force);
+    [f64x2::from_array([t.x, t.y]), f64x2::from_array([t.z, n.x]), f64x2::from_array([n.y, n.z])]
+}
+
+/// `s · f`, the power of a momentum along a motion: three two-lane products, summed.
+#[inline(always)]
+fn dot_lanes(s: &[f64x2; 3], f: &[f64x2; 3]) -> f64 {
+    (s[0] * f[0] + s[1] * f[1] + s[2] * f[2]).reduce_add()
 }
