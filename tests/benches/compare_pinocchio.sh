@@ -105,9 +105,10 @@ rows = [("rnea", "rnea_ns"), ("crba (symmetric)", "crba_ns"), ("aba", "aba_ns"),
         ("frame_jacobian (world)", "jacobian_ns")]
 def load(robot, who):
     return [json.load(open(f"{results}/{robot}.{who}.{r}.json")) for r in range(1, repeats + 1)]
-print(f"median over {repeats} interleaved runs of each run's median ns per call")
-print("| robot (nv) | algorithm | Lagrange ns | Pinocchio ns | Lagrange / Pinocchio |")
-print("| --- | --- | ---: | ---: | ---: |")
+print(f"median over {repeats} interleaved runs of each run's median ns per call; the last")
+print("column: the lowest and highest ratio of one run's pair (Lagrange, then Pinocchio)")
+print("| robot (nv) | algorithm | Lagrange ns | Pinocchio ns | Lagrange / Pinocchio | pairs |")
+print("| --- | --- | ---: | ---: | ---: | ---: |")
 for robot in robots:
     ours, theirs = load(robot, "lagrange"), load(robot, "pinocchio")
     assert ours[0]["nv"] == theirs[0]["nv"], f"{robot}: nv {ours[0]['nv']} vs {theirs[0]['nv']}"
@@ -115,11 +116,12 @@ for robot in robots:
     for label, key in rows:
         a = statistics.median(o[key] for o in ours)
         b = statistics.median(t[key] for t in theirs)
-        print(f"| {name} | {label} | {a:.0f} | {b:.0f} | {a / b:.2f} |")
+        pairs = [o[key] / t[key] for o, t in zip(ours, theirs)]
+        print(f"| {name} | {label} | {a:.0f} | {b:.0f} | {a / b:.2f} | {min(pairs):.2f}–{max(pairs):.2f} |")
     b = statistics.median(t["crba_upper_ns"] for t in theirs)
-    print(f"| {name} | crba, Pinocchio's upper triangle only | | {b:.0f} | |")
+    print(f"| {name} | crba, Pinocchio's upper triangle only | | {b:.0f} | | |")
     for label, key in [("step euler", "step_euler_ns"), ("step rk4", "step_rk4_ns"), ("step dopri5", "step_dopri5_ns")]:
         a = statistics.median(o[key] for o in ours)
-        print(f"| {name} | {label} (1 ms; Lagrange only) | {a:.0f} | | |")
+        print(f"| {name} | {label} (1 ms; Lagrange only) | {a:.0f} | | | |")
 EOF
 step_end
