@@ -3,7 +3,9 @@
 //!
 //! Each figure is the median of `--batches` timed batches after one untimed warm-up
 //! batch; a batch makes `--rounds` passes over the `--states` states, one call per
-//! state. `tests/benches/compare_pinocchio.sh` times Pinocchio the same way.
+//! state. The algorithms' batches are taken in turn (one batch of each, then the next),
+//! so that every figure samples the whole run; the steps follow, one integrator after
+//! the other. `tests/benches/compare_pinocchio.sh` times Pinocchio the same way.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -118,15 +120,20 @@ pub fn run(model_path: &Path, args: &BenchArgs, load: &LoadArgs) -> Result<(), B
     let d = &mut data;
     let m = &model;
     let s = &states;
-    let rnea_ns = timer.median_ns(|i| black_box(lagrange::rnea(m, d, &s.q[i], &s.qd[i], &s.qdd[i])[0]));
-    let crba_ns = timer.median_ns(|i| black_box(lagrange::crba(m, d, &s.q[i])[(0, 0)]));
-    let aba_ns = timer.median_ns(|i| black_box(lagrange::aba(m, d, &s.q[i], &s.qd[i], &s.tau[i])[0]));
-    let bias_ns = timer.median_ns(|i| black_box(lagrange::bias(m, d, &s.q[i], &s.qd[i])[0]));
-    let coriolis_ns = timer.median_ns(|i| black_box(lagrange::coriolis_matrix(m, d, &s.q[i], &s.qd[i])[(0, 0)]));
-    let jacobian_ns = timer.median_ns(|i| {
-        lagrange::frame_jacobian(m, d, &s.q[i], frame, Expressed::World);
-        black_box(d.jacobian[(0, 0)])
-    });
+    // One batch of algorithm `k` (the order of the figures below); each arm its own
+    // closure, so every batch loop calls its algorithm directly.
+    let batch_of = |k: usize| match k {
+        0 => timer.batch_ns(|i| black_box(lagrange::rnea(m, d, &s.q[i], &s.qd[i], &s.qdd[i])[0])),
+        1 => timer.batch_ns(|i| black_box(lagrange::crba(m, d, &s.q[i])[(0, 0)])),
+        2 => timer.batch_ns(|i| black_box(lagrange::aba(m, d, &s.q[i], &s.qd[i], &s.tau[i])[0])),
+        3 => timer.batch_ns(|i| black_box(lagrange::bias(m, d, &s.q[i], &s.qd[i])[0])),
+        4 => timer.batch_ns(|i| black_box(lagrange::coriolis_matrix(m, d, &s.q[i], &s.qd[i])[(0, 0)])),
+        _ => timer.batch_ns(|i| {
+            lagrange::frame_jacobian(m, d, &s.q[i], frame, Expressed::World);
+            black_box(d.jacobian[(0, 0)])
+        }),
+    };
+    let [rnea_ns, crba_ns, aba_ns, bias_ns, coriolis_ns, jacobian_ns] = timer.round_robin_medians(batch_of);
     let [step_euler_ns, step_rk4_ns, step_dopri5_ns] =
         [IntegratorName::Euler, IntegratorName::Rk4, IntegratorName::Dopri5]
             .map(|name| time_step(&loaded, args, name, &states, &timer));
@@ -204,23 +211,46 @@ struct Timer {
 }
 
 impl Timer {
-    /// \[ns\] the median time per call of `call(i)` (i the state) over the timed
-    /// batches, after one untimed warm-up batch.
-    fn median_ns<T>(&self, mut call: impl FnMut(usize) -> T) -> f64 {
-        let mut batch = || {
-            let start = Instant::now();
-            for _ in 0..self.rounds {
-                for i in 0..self.states {
-                    black_box(call(black_box(i)));
-                }
+    /// \[ns\] the time per call of `call(i)` (i the state) in one batch.
+    fn batch_ns<T>(&self, mut call: impl FnMut(usize) -> T) -> f64 {
+        let start = Instant::now();
+        for _ in 0..self.rounds {
+            for i in 0..self.states {
+                black_box(call(black_box(i)));
             }
-            start.elapsed().as_secs_f64() * 1e9 / (f64::from(self.rounds) * self.states as f64)
-        };
-        batch();
-        let mut times: Vec<f64> = (0..self.batches).map(|_| batch()).collect();
-        times.sort_by(f64::total_cmp);
-        times[times.len() / 2]
+        }
+        start.elapsed().as_secs_f64() * 1e9 / (f64::from(self.rounds) * self.states as f64)
     }
+
+    /// \[ns\] the median time per call of `call(i)` over the timed batches, after one
+    /// untimed warm-up batch.
+    fn median_ns<T>(&self, mut call: impl FnMut(usize) -> T) -> f64 {
+        self.batch_ns(&mut call);
+        median((0..self.batches).map(|_| self.batch_ns(&mut call)).collect())
+    }
+
+    /// \[ns\] per call, for `N` timed things: the median over the timed batches, with
+    /// the batches taken in turn (one of each, then the next of each, after one untimed
+    /// round), so that each figure samples the whole run and a moment when the machine
+    /// is slower weighs on every figure alike. `batch_of(k)` times one batch of thing `k`.
+    fn round_robin_medians<const N: usize>(&self, mut batch_of: impl FnMut(usize) -> f64) -> [f64; N] {
+        (0..N).for_each(|k| {
+            batch_of(k);
+        });
+        let mut times = [(); N].map(|_| Vec::with_capacity(self.batches as usize));
+        for _ in 0..self.batches {
+            for (k, t) in times.iter_mut().enumerate() {
+                t.push(batch_of(k));
+            }
+        }
+        times.map(median)
+    }
+}
+
+/// The median of `times` (the upper one of an even count).
+fn median(mut times: Vec<f64>) -> f64 {
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
 }
 
 fn print_table(r: &Report) {

@@ -1,7 +1,7 @@
 // Times Pinocchio's rnea, crba, aba, nonLinearEffects, computeCoriolisMatrix and
 // computeFrameJacobian the way `lagrange bench` times ours: median ns per call of
-// BATCHES timed batches (after one untimed warm-up batch), each ROUNDS passes over
-// STATES random states within the joint limits. Built by compare_pinocchio.sh with
+// BATCHES timed batches (after one untimed warm-up round), each ROUNDS passes over
+// STATES random states within the joint limits, the algorithms' batches taken in turn. Built by compare_pinocchio.sh with
 // Pinocchio's algorithms compiled here from its headers (no template instantiation
 // from the wheel's library); prints one JSON object.
 //
@@ -91,25 +91,42 @@ States draw(const Model & model, int count, unsigned seed)
   return states;
 }
 
-// [ns] median time per call of call(i) over `batches` batches of `rounds` passes over
-// `n` states, after one untimed batch.
+// [ns] time per call of call(i) in one batch of `rounds` passes over `n` states.
 template<typename Call>
-double median_ns(int batches, int rounds, int n, Call call)
+double batch_ns(int rounds, int n, Call & call)
 {
-  auto batch = [&]() {
-    const auto start = std::chrono::steady_clock::now();
-    for (int r = 0; r < rounds; ++r)
-      for (int i = 0; i < n; ++i)
-        call(i);
-    const std::chrono::duration<double, std::nano> elapsed = std::chrono::steady_clock::now() - start;
-    return elapsed.count() / (double(rounds) * n);
-  };
-  batch();
-  std::vector<double> times;
-  for (int b = 0; b < batches; ++b)
-    times.push_back(batch());
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0; r < rounds; ++r)
+    for (int i = 0; i < n; ++i)
+      call(i);
+  const std::chrono::duration<double, std::nano> elapsed = std::chrono::steady_clock::now() - start;
+  return elapsed.count() / (double(rounds) * n);
+}
+
+// The median of `times` (the upper one of an even count).
+double median(std::vector<double> times)
+{
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
+}
+
+// [ns] per call of each of `calls`: the median over `batches` batches, the batches taken
+// in turn (one of each, then the next of each, after one untimed round), as `lagrange
+// bench` does, so that each figure samples the whole run.
+template<typename... Calls>
+std::vector<double> round_robin_medians(int batches, int rounds, int n, Calls &... calls)
+{
+  (batch_ns(rounds, n, calls), ...);
+  std::vector<std::vector<double>> times(sizeof...(Calls));
+  for (int b = 0; b < batches; ++b)
+  {
+    std::size_t k = 0;
+    ((times[k++].push_back(batch_ns(rounds, n, calls))), ...);
+  }
+  std::vector<double> medians;
+  for (const auto & t : times)
+    medians.push_back(median(t));
+  return medians;
 }
 
 int main(int argc, char ** argv)
@@ -133,34 +150,30 @@ int main(int argc, char ** argv)
   Data data(model);
   Data::Matrix6x J = Data::Matrix6x::Zero(6, model.nv);
 
-  const double rnea = median_ns(batches, rounds, n, [&](int i) {
-    black_box(pinocchio::rnea(model, data, s.q[i], s.qd[i], s.qdd[i])[0]);
-  });
+  auto rnea_call = [&](int i) { black_box(pinocchio::rnea(model, data, s.q[i], s.qd[i], s.qdd[i])[0]); };
   // Pinocchio's crba fills the upper triangle; ours returns the full symmetric matrix,
   // so the fair figure copies the upper triangle into the lower one.
-  const double crba = median_ns(batches, rounds, n, [&](int i) {
+  auto crba_call = [&](int i) {
     pinocchio::crba(model, data, s.q[i]);
     data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
     black_box(data.M(0, 0));
-  });
-  const double crba_upper = median_ns(batches, rounds, n, [&](int i) {
-    black_box(pinocchio::crba(model, data, s.q[i])(0, 0));
-  });
-  const double aba = median_ns(batches, rounds, n, [&](int i) {
-    black_box(pinocchio::aba(model, data, s.q[i], s.qd[i], s.tau[i])[0]);
-  });
-  const double bias = median_ns(batches, rounds, n, [&](int i) {
-    black_box(pinocchio::nonLinearEffects(model, data, s.q[i], s.qd[i])[0]);
-  });
-  const double coriolis = median_ns(batches, rounds, n, [&](int i) {
+  };
+  auto crba_upper_call = [&](int i) { black_box(pinocchio::crba(model, data, s.q[i])(0, 0)); };
+  auto aba_call = [&](int i) { black_box(pinocchio::aba(model, data, s.q[i], s.qd[i], s.tau[i])[0]); };
+  auto bias_call = [&](int i) { black_box(pinocchio::nonLinearEffects(model, data, s.q[i], s.qd[i])[0]); };
+  auto coriolis_call = [&](int i) {
     black_box(pinocchio::computeCoriolisMatrix(model, data, s.q[i], s.qd[i])(0, 0));
-  });
+  };
   // Linear velocity of the frame's origin over angular velocity, world axes: our
   // Expressed::World.
-  const double jacobian = median_ns(batches, rounds, n, [&](int i) {
+  auto jacobian_call = [&](int i) {
     pinocchio::computeFrameJacobian(model, data, s.q[i], frame, pinocchio::LOCAL_WORLD_ALIGNED, J);
     black_box(J(0, 0));
-  });
+  };
+  const std::vector<double> t = round_robin_medians(
+    batches, rounds, n, rnea_call, crba_call, crba_upper_call, aba_call, bias_call, coriolis_call, jacobian_call);
+  const double rnea = t[0], crba = t[1], crba_upper = t[2], aba = t[3], bias = t[4], coriolis = t[5],
+               jacobian = t[6];
   std::printf(
     "{\"nq\": %d, \"nv\": %d, \"frame\": \"%s\", \"states\": %d, \"batches\": %d, \"rounds\": %d, "
     "\"rnea_ns\": %.1f, \"crba_ns\": %.1f, \"crba_upper_ns\": %.1f, \"aba_ns\": %.1f, \"bias_ns\": %.1f, "
