@@ -2,6 +2,7 @@
 
 use nalgebra::{DVector, Vector3};
 
+use super::christoffel::join_parent_composite;
 use super::kinematics::forward_kinematics;
 use crate::data::Data;
 use crate::model::Model;
@@ -46,9 +47,6 @@ pub fn center_of_mass_jacobian(model: &Model, data: &mut Data, q: &DVector<f64>)
             let linear = m.linear * sub.mass + m.angular.cross(&sub.first_moment);
             data.jacobian.fixed_view_mut::<3, 1>(0, iv + c).copy_from(&(linear / mass));
         }
-        let p = model.parent(i);
-        if p != 0 {
-            data.composite_world[p] += sub;
-        }
+        join_parent_composite(model, &mut data.composite_world, i);
     }
 }

@@ -20,6 +20,7 @@ use super::check;
 use super::kinematics::place_body;
 use crate::data::Data;
 use crate::model::Model;
+use crate::spatial::SpatialInertia;
 
 /// Prepares `data.s_world` (per velocity coordinate) and `data.composite_world`
 /// (per body, the subtree's composite inertia) for configuration `q`.
@@ -51,11 +52,18 @@ pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
 /// inertia is a plain sum, no transform needed.
 pub(crate) fn accumulate_composites(model: &Model, data: &mut Data) {
     for i in (1..model.n_bodies()).rev() {
-        let p = model.parent(i);
-        if p != 0 {
-            let sub = data.composite_world[i];
-            data.composite_world[p] += sub;
-        }
+        join_parent_composite(model, &mut data.composite_world, i);
+    }
+}
+
+/// Adds body `i`'s composite inertia (its subtree complete) to its parent's in
+/// `composites` (`data.composite_world`, world axes); the world (body 0) keeps none.
+#[inline(always)]
+pub(crate) fn join_parent_composite(model: &Model, composites: &mut [SpatialInertia], i: usize) {
+    let p = model.parent(i);
+    if p != 0 {
+        let sub = composites[i];
+        composites[p] += sub;
     }
 }
 

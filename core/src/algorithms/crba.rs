@@ -12,7 +12,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::christoffel::world_bodies;
+use super::christoffel::{join_parent_composite, world_bodies};
 use super::kinematics::block;
 use crate::data::Data;
 use crate::model::Model;
@@ -55,12 +55,7 @@ pub fn crba<'a>(model: &Model, data: &'a mut Data, q: &DVector<f64>) -> &'a DMat
             let v = model.idx_v(i - 1);
             mass[v * nv + v] += joint_i.actuator.armature();
         }
-        // Body i's subtree is complete: it joins its parent's composite (world axes, a sum).
-        let p = model.parent(i);
-        if p != 0 {
-            let sub = data.composite_world[i];
-            data.composite_world[p] += sub;
-        }
+        join_parent_composite(model, &mut data.composite_world, i);
     }
     &data.mass_matrix
 }

@@ -84,8 +84,9 @@ mod tests {
             let factored = FactoredInertia::new(inertia).transformed(&x);
             let scale = direct.inertia_origin.norm();
             assert!((factored.inertia_origin - direct.inertia_origin).norm() <= 1e-15 * scale * 8.0);
-            assert_eq!(factored.first_moment, direct.first_moment);
-            assert_eq!(factored.mass, direct.mass);
+            // The first moment against the centre of mass moved as a point.
+            assert!((factored.com() - x.transform_point(&inertia.com())).norm() <= 1e-15);
+            assert_eq!(factored.mass, inertia.mass);
         }
     }
 }
