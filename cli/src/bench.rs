@@ -5,10 +5,14 @@
 //! batch; a batch makes `--rounds` passes over the `--states` states, one call per
 //! state. The algorithms' batches are taken in turn (one batch of each, then the next),
 //! so that every figure samples the whole run; the steps follow, one integrator after
-//! the other. `tests/benches/compare_pinocchio.sh` times Pinocchio the same way.
+//! the other. With `--against LIB` another implementation's batches (see
+//! [`crate::bench_against`]) alternate with ours, each right after ours of the same
+//! algorithm, and each algorithm's ratio is the median of the batches' ratios;
+//! `tests/benches/compare_pinocchio.sh` times Pinocchio's C++ so.
 
+use std::collections::BTreeMap;
 use std::hint::black_box;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Args;
@@ -17,6 +21,7 @@ use lagrange::simulate::{SimError, SimState};
 use lagrange::{Data, Expressed};
 use serde::Serialize;
 
+use crate::bench_against::{ALGORITHMS, Against, AgainstError};
 use crate::bench_states::{self, States};
 use crate::friction_args::FrictionArgs;
 use crate::simulate::{self, IntegratorName};
@@ -43,6 +48,14 @@ pub struct BenchArgs {
     /// Seed of the random states (ChaCha8).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// A shared library timing another implementation (the C interface of
+    /// `cli/src/bench_against.rs`; `tests/benches/compare_pinocchio.sh` builds one for
+    /// Pinocchio): its batches alternate with ours in this process.
+    #[arg(long, value_name = "LIB", requires = "against_model")]
+    pub against: Option<PathBuf>,
+    /// The model `--against`'s library loads (in its own format), the same robot.
+    #[arg(long, value_name = "FILE", requires = "against")]
+    pub against_model: Option<PathBuf>,
     #[command(flatten)]
     pub friction: FrictionArgs,
 }
@@ -62,6 +75,9 @@ pub enum BenchError {
     /// The simulator refused the model or a state.
     #[error(transparent)]
     Sim(#[from] SimError),
+    /// The `--against` library failed.
+    #[error(transparent)]
+    Against(#[from] AgainstError),
     /// Writing the JSON failed.
     #[error("cannot write the output: {0}")]
     Output(#[from] serde_json::Error),
@@ -94,6 +110,31 @@ struct Report {
     step_euler_ns: f64,
     step_rk4_ns: f64,
     step_dopri5_ns: f64,
+    /// The `--against` library's figures, when one was given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    against: Option<AgainstReport>,
+}
+
+/// The `--against` library's figures and the ratios to ours.
+#[derive(Serialize)]
+struct AgainstReport {
+    /// The library's name for itself.
+    name: String,
+    library: PathBuf,
+    model: PathBuf,
+    /// \[ns\] per call, median over the batches: `rnea_ns` … `jacobian_ns`, `crba_upper_ns`.
+    #[serde(flatten)]
+    ns: BTreeMap<String, f64>,
+    /// Per algorithm (`rnea` … `jacobian`): ours / theirs, batch by batch.
+    ratios: BTreeMap<String, Ratios>,
+}
+
+/// The ratios ours / theirs of the batches taken one after the other.
+#[derive(Serialize)]
+struct Ratios {
+    median: f64,
+    low: f64,
+    high: f64,
 }
 
 /// Runs `lagrange bench`.
@@ -116,13 +157,20 @@ pub fn run(model_path: &Path, args: &BenchArgs, load: &LoadArgs) -> Result<(), B
     let states = bench_states::draw(&model, args.states as usize, args.seed);
     let timer = Timer { batches: args.batches, rounds: args.rounds, states: states.len() };
     let frame = default_frame(&model);
+    let frame_name = &model.frames()[frame].name;
+    let mut against = match (&args.against, &args.against_model) {
+        (Some(library), Some(their_model)) => {
+            Some(Against::open(library, their_model, frame_name, args.states, args.seed, model.nv())?)
+        }
+        _ => None,
+    };
     let mut data = Data::new(&model);
     let d = &mut data;
     let m = &model;
     let s = &states;
-    // One batch of algorithm `k` (the order of the figures below); each arm its own
+    // One batch of our algorithm `k` (the order of the figures below); each arm its own
     // closure, so every batch loop calls its algorithm directly.
-    let batch_of = |k: usize| match k {
+    let mut ours = |k: usize| match k {
         0 => timer.batch_ns(|i| black_box(lagrange::rnea(m, d, &s.q[i], &s.qd[i], &s.qdd[i])[0])),
         1 => timer.batch_ns(|i| black_box(lagrange::crba(m, d, &s.q[i])[(0, 0)])),
         2 => timer.batch_ns(|i| black_box(lagrange::aba(m, d, &s.q[i], &s.qd[i], &s.tau[i])[0])),
@@ -133,7 +181,29 @@ pub fn run(model_path: &Path, args: &BenchArgs, load: &LoadArgs) -> Result<(), B
             black_box(d.jacobian[(0, 0)])
         }),
     };
-    let [rnea_ns, crba_ns, aba_ns, bias_ns, coriolis_ns, jacobian_ns] = timer.round_robin_medians(batch_of);
+    const OURS: usize = 6;
+    // Ours and theirs alternate, algorithm by algorithm (theirs after ours), then theirs
+    // alone for the algorithms we do not time.
+    let mut times = match &mut against {
+        None => timer.round_robin(OURS, ours),
+        Some(theirs) => timer.round_robin(OURS + ALGORITHMS.len(), |k| match k {
+            k if k < 2 * OURS && k % 2 == 0 => ours(k / 2),
+            k if k < 2 * OURS => theirs.batch_ns(k / 2, args.rounds),
+            k => theirs.batch_ns(k - OURS, args.rounds),
+        }),
+    };
+    // Ours k at 2k and theirs at 2k + 1, theirs alone after them.
+    let (our_times, their_times) = match &against {
+        None => (times, Vec::new()),
+        Some(_) => {
+            let alone = times.split_off(2 * OURS);
+            let (ours, theirs): (Vec<_>, Vec<_>) = times.into_iter().enumerate().partition(|(k, _)| k % 2 == 0);
+            (ours.into_iter().map(|(_, t)| t).collect(), theirs.into_iter().map(|(_, t)| t).chain(alone).collect())
+        }
+    };
+    let against = against.map(|theirs| against_report(theirs.name.clone(), args, &our_times, &their_times));
+    let [rnea_ns, crba_ns, aba_ns, bias_ns, coriolis_ns, jacobian_ns] =
+        std::array::from_fn(|k| median(our_times[k].clone()));
     let [step_euler_ns, step_rk4_ns, step_dopri5_ns] =
         [IntegratorName::Euler, IntegratorName::Rk4, IntegratorName::Dopri5]
             .map(|name| time_step(&loaded, args, name, &states, &timer));
@@ -141,7 +211,7 @@ pub fn run(model_path: &Path, args: &BenchArgs, load: &LoadArgs) -> Result<(), B
         model: loaded.name.clone(),
         nq: model.nq(),
         nv: model.nv(),
-        frame: model.frames()[frame].name.clone(),
+        frame: frame_name.clone(),
         debug_build: cfg!(debug_assertions),
         batches: args.batches,
         states: args.states,
@@ -158,6 +228,7 @@ pub fn run(model_path: &Path, args: &BenchArgs, load: &LoadArgs) -> Result<(), B
         step_euler_ns: step_euler_ns?,
         step_rk4_ns: step_rk4_ns?,
         step_dopri5_ns: step_dopri5_ns?,
+        against,
     };
     if args.json {
         crate::eval::write_json(&report, false)?;
@@ -229,21 +300,43 @@ impl Timer {
         median((0..self.batches).map(|_| self.batch_ns(&mut call)).collect())
     }
 
-    /// \[ns\] per call, for `N` timed things: the median over the timed batches, with
-    /// the batches taken in turn (one of each, then the next of each, after one untimed
-    /// round), so that each figure samples the whole run and a moment when the machine
-    /// is slower weighs on every figure alike. `batch_of(k)` times one batch of thing `k`.
-    fn round_robin_medians<const N: usize>(&self, mut batch_of: impl FnMut(usize) -> f64) -> [f64; N] {
-        (0..N).for_each(|k| {
+    /// \[ns\] per call in every timed batch of each of `n` timed things, the batches
+    /// taken in turn (one of each, then the next of each, after one untimed round), so
+    /// that each figure samples the whole run and a moment when the machine is slower
+    /// weighs on every figure alike. `batch_of(k)` times one batch of thing `k`.
+    fn round_robin(&self, n: usize, mut batch_of: impl FnMut(usize) -> f64) -> Vec<Vec<f64>> {
+        (0..n).for_each(|k| {
             batch_of(k);
         });
-        let mut times = [(); N].map(|_| Vec::with_capacity(self.batches as usize));
+        let mut times = vec![Vec::with_capacity(self.batches as usize); n];
         for _ in 0..self.batches {
             for (k, t) in times.iter_mut().enumerate() {
                 t.push(batch_of(k));
             }
         }
-        times.map(median)
+        times
+    }
+}
+
+/// The `--against` figures: `theirs[k]` the library's batch times of [`ALGORITHMS`]`[k]`,
+/// `ours[k]` ours (taken just before theirs) of the first ones.
+fn against_report(name: String, args: &BenchArgs, ours: &[Vec<f64>], theirs: &[Vec<f64>]) -> AgainstReport {
+    let ns = ALGORITHMS.iter().zip(theirs).map(|(a, t)| (format!("{a}_ns"), median(t.clone()))).collect();
+    let ratios = ALGORITHMS
+        .iter()
+        .zip(ours.iter().zip(theirs))
+        .map(|(a, (o, t))| {
+            let r: Vec<f64> = o.iter().zip(t).map(|(o, t)| o / t).collect();
+            let (low, high) = r.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), &x| (l.min(x), h.max(x)));
+            (a.to_string(), Ratios { median: median(r), low, high })
+        })
+        .collect();
+    AgainstReport {
+        name,
+        library: args.against.clone().unwrap_or_default(),
+        model: args.against_model.clone().unwrap_or_default(),
+        ns,
+        ratios,
     }
 }
 
@@ -273,5 +366,17 @@ fn print_table(r: &Report) {
     ];
     for (name, ns) in rows {
         println!("  {name:<40} {ns:>12.0} ns");
+    }
+    if let Some(a) = &r.against {
+        println!(
+            "{} in the same process, its batches after ours: ns per call, ours / theirs (the median of the batches' ratios, lowest–highest)",
+            a.name
+        );
+        for (name, ns) in ALGORITHMS.iter().map(|k| (k, a.ns[&format!("{k}_ns")])) {
+            match a.ratios.get(*name) {
+                Some(q) => println!("  {name:<40} {ns:>12.0} ns {:>8.2} ({:.2}–{:.2})", q.median, q.low, q.high),
+                None => println!("  {name:<40} {ns:>12.0} ns"),
+            }
+        }
     }
 }

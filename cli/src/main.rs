@@ -1,6 +1,7 @@
 //! `lagrange`: inspect robot descriptions and evaluate their dynamics.
 
 mod bench;
+mod bench_against;
 mod bench_states;
 mod check;
 mod command_spec;

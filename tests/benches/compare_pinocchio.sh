@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Times Lagrange (`lagrange bench`) against Pinocchio's C++ (pinocchio_bench.cpp) on the
-# UR5, the Panda and Baxter, the same calls over the same kind of states and batches,
-# runs interleaved, and prints ns and Lagrange / Pinocchio ratios. From the repository:
+# Times Lagrange against Pinocchio's C++ on the UR5, the Panda and Baxter in one process:
+# `lagrange bench --against` loads pinocchio_bench.cpp built as a shared library and takes
+# each of Pinocchio's batches right after ours of the same algorithm, the same calls over
+# the same kind of states; prints ns and Lagrange / Pinocchio ratios. From the repository:
 #
 #   tests/benches/compare_pinocchio.sh            # REPEATS=3 STATES=256 BATCHES=9 ROUNDS=20
 #
@@ -47,15 +48,15 @@ PY=$WORK/venv/bin/python
 PREFIX=$("$PY" -c 'import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__path__[0]), "cmeel.prefix"))')
 echo "headers and libraries: $PREFIX"
 
-step "pinocchio_bench (g++ -O3 -march=native -DNDEBUG, algorithms header-only)"
-BENCH=$WORK/pinocchio_bench
+step "libpinocchio_bench.so (g++ -O3 -march=native -DNDEBUG, algorithms header-only)"
+BENCH=$WORK/libpinocchio_bench.so
 SOURCE=$ROOT/tests/benches/pinocchio_bench.cpp
-if [ ! -x "$BENCH" ] || [ "$SOURCE" -nt "$BENCH" ]; then
+if [ ! -f "$BENCH" ] || [ "$SOURCE" -nt "$BENCH" ]; then
   # The definitions pinocchio's CMake target exports, except
   # PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION (which would call the wheel's prebuilt
   # algorithms; the source refuses to compile with it). Only boost_serialization is linked,
-  # to read the model.
-  g++ -std=c++17 -O3 -march=native -DNDEBUG \
+  # to read the model. Position-independent, as our own executable (Rust builds PIE).
+  g++ -std=c++17 -O3 -march=native -DNDEBUG -shared -fPIC \
     -DBOOST_MPL_LIMIT_LIST_SIZE=30 -DBOOST_MPL_LIMIT_VECTOR_SIZE=30 \
     -DBOOST_MPL_CFG_NO_PREPROCESSED_HEADERS -DBOOST_FUSION_INVOKE_MAX_ARITY=12 \
     -I"$PREFIX/include" -I"$PREFIX/include/eigen3" "$SOURCE" -o "$BENCH" \
@@ -67,7 +68,7 @@ if ldd "$BENCH" | grep -q libpinocchio; then
   echo "error: $BENCH links a Pinocchio library; its algorithms must be compiled in" >&2
   exit 1
 fi
-echo "ldd: no libpinocchio (the algorithms are compiled into the binary)"
+echo "ldd: no libpinocchio (the algorithms are compiled into the library)"
 
 step "models: pinocchio::urdf::buildModel (through the wheel), saved as text"
 # The wheel's libpinocchio_parsers is built for baseline x86-64 (Eigen's 16-byte static
@@ -82,17 +83,16 @@ done
 step "lagrange (cargo build --release -p lagrange_cli)"
 (cd "$ROOT" && cargo build --release -p lagrange_cli)
 
-step "runs, interleaved: $REPEATS × (lagrange, pinocchio) per robot; $BATCHES batches × $ROUNDS rounds × $STATES states"
+step "runs: $REPEATS × lagrange bench --against per robot; $BATCHES batches × $ROUNDS rounds × $STATES states"
 RESULTS=$WORK/results
 rm -rf "$RESULTS" && mkdir -p "$RESULTS"
 for robot in "${ROBOTS[@]}"; do
   for r in $(seq "$REPEATS"); do
     "$LAGRANGE" bench "$ROOT/tests/data/reference/$robot.urdf" --json \
       --states "$STATES" --batches "$BATCHES" --rounds "$ROUNDS" --seed "$SEED" \
-      2> "$RESULTS/$robot.lagrange.log" > "$RESULTS/$robot.lagrange.$r.json"
-    frame=$("$PY" -c 'import json, sys; print(json.load(open(sys.argv[1]))["frame"])' "$RESULTS/$robot.lagrange.$r.json")
-    "$BENCH" "$WORK/$robot.txt" "$frame" "$STATES" "$BATCHES" "$ROUNDS" "$SEED" > "$RESULTS/$robot.pinocchio.$r.json"
-    echo "   $robot run $r done (frame $frame)"
+      --against "$BENCH" --against-model "$WORK/$robot.txt" \
+      2> "$RESULTS/$robot.log" > "$RESULTS/$robot.$r.json"
+    echo "   $robot run $r done"
   done
 done
 
@@ -100,28 +100,28 @@ step "table"
 "$PY" - "$RESULTS" "$REPEATS" "${ROBOTS[@]}" << 'EOF'
 import json, statistics, sys
 results, repeats, robots = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
-rows = [("rnea", "rnea_ns"), ("crba (symmetric)", "crba_ns"), ("aba", "aba_ns"),
-        ("bias / nonLinearEffects", "bias_ns"), ("coriolis_matrix", "coriolis_ns"),
-        ("frame_jacobian (world)", "jacobian_ns")]
-def load(robot, who):
-    return [json.load(open(f"{results}/{robot}.{who}.{r}.json")) for r in range(1, repeats + 1)]
-print(f"median over {repeats} interleaved runs of each run's median ns per call; the last")
-print("column: the lowest and highest ratio of one run's pair (Lagrange, then Pinocchio)")
-print("| robot (nv) | algorithm | Lagrange ns | Pinocchio ns | Lagrange / Pinocchio | pairs |")
+rows = [("rnea", "rnea"), ("crba (symmetric)", "crba"), ("aba", "aba"),
+        ("bias / nonLinearEffects", "bias"), ("coriolis_matrix", "coriolis"),
+        ("frame_jacobian (world)", "jacobian")]
+print(f"median over {repeats} runs of each run's median ns per call; the ratio: the median over")
+print("the runs of the median of a run's batch ratios (each Pinocchio batch right after ours);")
+print("the last column: the lowest and highest batch ratio of all runs")
+print("| robot (nv) | algorithm | Lagrange ns | Pinocchio ns | Lagrange / Pinocchio | batches |")
 print("| --- | --- | ---: | ---: | ---: | ---: |")
 for robot in robots:
-    ours, theirs = load(robot, "lagrange"), load(robot, "pinocchio")
-    assert ours[0]["nv"] == theirs[0]["nv"], f"{robot}: nv {ours[0]['nv']} vs {theirs[0]['nv']}"
-    name = f"{ours[0]['model']} ({ours[0]['nv']})"
+    runs = [json.load(open(f"{results}/{robot}.{r}.json")) for r in range(1, repeats + 1)]
+    name = f"{runs[0]['model']} ({runs[0]['nv']})"
     for label, key in rows:
-        a = statistics.median(o[key] for o in ours)
-        b = statistics.median(t[key] for t in theirs)
-        pairs = [o[key] / t[key] for o, t in zip(ours, theirs)]
-        print(f"| {name} | {label} | {a:.0f} | {b:.0f} | {a / b:.2f} | {min(pairs):.2f}–{max(pairs):.2f} |")
-    b = statistics.median(t["crba_upper_ns"] for t in theirs)
+        a = statistics.median(o[f"{key}_ns"] for o in runs)
+        b = statistics.median(o["against"][f"{key}_ns"] for o in runs)
+        ratio = statistics.median(o["against"]["ratios"][key]["median"] for o in runs)
+        low = min(o["against"]["ratios"][key]["low"] for o in runs)
+        high = max(o["against"]["ratios"][key]["high"] for o in runs)
+        print(f"| {name} | {label} | {a:.0f} | {b:.0f} | {ratio:.2f} | {low:.2f}–{high:.2f} |")
+    b = statistics.median(o["against"]["crba_upper_ns"] for o in runs)
     print(f"| {name} | crba, Pinocchio's upper triangle only | | {b:.0f} | | |")
     for label, key in [("step euler", "step_euler_ns"), ("step rk4", "step_rk4_ns"), ("step dopri5", "step_dopri5_ns")]:
-        a = statistics.median(o[key] for o in ours)
+        a = statistics.median(o[key] for o in runs)
         print(f"| {name} | {label} (1 ms; Lagrange only) | {a:.0f} | | | |")
 EOF
 step_end

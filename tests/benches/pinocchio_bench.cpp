@@ -1,14 +1,14 @@
-// Times Pinocchio's rnea, crba, aba, nonLinearEffects, computeCoriolisMatrix and
-// computeFrameJacobian the way `lagrange bench` times ours: median ns per call of
-// BATCHES timed batches (after one untimed warm-up round), each ROUNDS passes over
-// STATES random states within the joint limits, the algorithms' batches taken in turn. Built by compare_pinocchio.sh with
-// Pinocchio's algorithms compiled here from its headers (no template instantiation
-// from the wheel's library); prints one JSON object.
+// Pinocchio's rnea, crba, aba, nonLinearEffects, computeCoriolisMatrix and
+// computeFrameJacobian behind the C interface of `lagrange bench --against`
+// (cli/src/bench_against.rs), so that `lagrange bench` times them in its own process,
+// each batch right after ours of the same algorithm. Built by compare_pinocchio.sh as a
+// shared library with Pinocchio's algorithms compiled here from its headers (no template
+// instantiation from the wheel's library).
 //
-//   pinocchio_bench MODEL.txt FRAME STATES BATCHES ROUNDS SEED
-//
-// MODEL.txt is a pinocchio::Model in Pinocchio's text serialization, written by
-// compare_pinocchio.sh from pinocchio::urdf::buildModel (see there why).
+// The model is a pinocchio::Model in Pinocchio's text serialization, written by
+// compare_pinocchio.sh from pinocchio::urdf::buildModel (see there why). The states are
+// drawn as `lagrange bench` draws its own (below), from the same seed but another
+// generator.
 
 #ifdef PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
   #error "the algorithms must be compiled here, not called from libpinocchio_default"
@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -103,82 +104,114 @@ double batch_ns(int rounds, int n, Call & call)
   return elapsed.count() / (double(rounds) * n);
 }
 
-// The median of `times` (the upper one of an even count).
-double median(std::vector<double> times)
+// What `lagrange_bench_open` returns: the model, its data and the states.
+struct Bench
 {
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
-
-// [ns] per call of each of `calls`: the median over `batches` batches, the batches taken
-// in turn (one of each, then the next of each, after one untimed round), as `lagrange
-// bench` does, so that each figure samples the whole run.
-template<typename... Calls>
-std::vector<double> round_robin_medians(int batches, int rounds, int n, Calls &... calls)
-{
-  (batch_ns(rounds, n, calls), ...);
-  std::vector<std::vector<double>> times(sizeof...(Calls));
-  for (int b = 0; b < batches; ++b)
-  {
-    std::size_t k = 0;
-    ((times[k++].push_back(batch_ns(rounds, n, calls))), ...);
-  }
-  std::vector<double> medians;
-  for (const auto & t : times)
-    medians.push_back(median(t));
-  return medians;
-}
-
-int main(int argc, char ** argv)
-{
-  if (argc != 7)
-  {
-    std::fprintf(stderr, "usage: %s MODEL.txt FRAME STATES BATCHES ROUNDS SEED\n", argv[0]);
-    return 2;
-  }
   Model model;
-  model.loadFromText(argv[1]);
-  const std::string frame_name = argv[2];
-  if (!model.existFrame(frame_name))
-  {
-    std::fprintf(stderr, "error: %s has no frame `%s`\n", argv[1], frame_name.c_str());
-    return 1;
-  }
-  const pinocchio::FrameIndex frame = model.getFrameId(frame_name);
-  const int n = std::atoi(argv[3]), batches = std::atoi(argv[4]), rounds = std::atoi(argv[5]);
-  const States s = draw(model, n, unsigned(std::atoi(argv[6])));
-  Data data(model);
-  Data::Matrix6x J = Data::Matrix6x::Zero(6, model.nv);
+  Data data;
+  pinocchio::FrameIndex frame;
+  States s;
+  Data::Matrix6x J;
+};
 
-  auto rnea_call = [&](int i) { black_box(pinocchio::rnea(model, data, s.q[i], s.qd[i], s.qdd[i])[0]); };
-  // Pinocchio's crba fills the upper triangle; ours returns the full symmetric matrix,
-  // so the fair figure copies the upper triangle into the lower one.
-  auto crba_call = [&](int i) {
-    pinocchio::crba(model, data, s.q[i]);
-    data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
-    black_box(data.M(0, 0));
-  };
-  auto crba_upper_call = [&](int i) { black_box(pinocchio::crba(model, data, s.q[i])(0, 0)); };
-  auto aba_call = [&](int i) { black_box(pinocchio::aba(model, data, s.q[i], s.qd[i], s.tau[i])[0]); };
-  auto bias_call = [&](int i) { black_box(pinocchio::nonLinearEffects(model, data, s.q[i], s.qd[i])[0]); };
-  auto coriolis_call = [&](int i) {
-    black_box(pinocchio::computeCoriolisMatrix(model, data, s.q[i], s.qd[i])(0, 0));
-  };
-  // Linear velocity of the frame's origin over angular velocity, world axes: our
-  // Expressed::World.
-  auto jacobian_call = [&](int i) {
-    pinocchio::computeFrameJacobian(model, data, s.q[i], frame, pinocchio::LOCAL_WORLD_ALIGNED, J);
-    black_box(J(0, 0));
-  };
-  const std::vector<double> t = round_robin_medians(
-    batches, rounds, n, rnea_call, crba_call, crba_upper_call, aba_call, bias_call, coriolis_call, jacobian_call);
-  const double rnea = t[0], crba = t[1], crba_upper = t[2], aba = t[3], bias = t[4], coriolis = t[5],
-               jacobian = t[6];
-  std::printf(
-    "{\"nq\": %d, \"nv\": %d, \"frame\": \"%s\", \"states\": %d, \"batches\": %d, \"rounds\": %d, "
-    "\"rnea_ns\": %.1f, \"crba_ns\": %.1f, \"crba_upper_ns\": %.1f, \"aba_ns\": %.1f, \"bias_ns\": %.1f, "
-    "\"coriolis_ns\": %.1f, \"jacobian_ns\": %.1f}\n",
-    model.nq, model.nv, frame_name.c_str(), n, batches, rounds, rnea, crba, crba_upper, aba, bias, coriolis,
-    jacobian);
-  return 0;
+static std::string last_error;
+
+extern "C" {
+
+const char * lagrange_bench_name()
+{
+  return "Pinocchio " PINOCCHIO_VERSION;
+}
+
+void * lagrange_bench_open(const char * model_path, const char * frame_name, uint32_t states, uint64_t seed)
+{
+  try
+  {
+    Model model;
+    model.loadFromText(model_path);
+    if (!model.existFrame(frame_name))
+    {
+      last_error = std::string("no frame `") + frame_name + "`";
+      return nullptr;
+    }
+    Bench * b = new Bench{model, Data(model), model.getFrameId(frame_name), draw(model, int(states), unsigned(seed)),
+                          Data::Matrix6x::Zero(6, model.nv)};
+    return b;
+  }
+  catch (const std::exception & e)
+  {
+    last_error = e.what();
+    return nullptr;
+  }
+}
+
+const char * lagrange_bench_error()
+{
+  return last_error.c_str();
+}
+
+uint32_t lagrange_bench_nv(void * bench)
+{
+  return uint32_t(static_cast<Bench *>(bench)->model.nv);
+}
+
+// [ns] per call of algorithm k (rnea, crba, aba, bias, coriolis, jacobian, crba_upper)
+// in one batch of `rounds` passes over the states.
+double lagrange_bench_batch_ns(void * bench, uint32_t k, uint32_t rounds)
+{
+  Bench & b = *static_cast<Bench *>(bench);
+  const Model & model = b.model;
+  Data & data = b.data;
+  const States & s = b.s;
+  const int n = int(s.q.size()), r = int(rounds);
+  switch (k)
+  {
+  case 0: {
+    auto call = [&](int i) { black_box(pinocchio::rnea(model, data, s.q[i], s.qd[i], s.qdd[i])[0]); };
+    return batch_ns(r, n, call);
+  }
+  case 1: {
+    // Pinocchio's crba fills the upper triangle; ours returns the full symmetric matrix,
+    // so the fair figure copies the upper triangle into the lower one.
+    auto call = [&](int i) {
+      pinocchio::crba(model, data, s.q[i]);
+      data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
+      black_box(data.M(0, 0));
+    };
+    return batch_ns(r, n, call);
+  }
+  case 2: {
+    auto call = [&](int i) { black_box(pinocchio::aba(model, data, s.q[i], s.qd[i], s.tau[i])[0]); };
+    return batch_ns(r, n, call);
+  }
+  case 3: {
+    auto call = [&](int i) { black_box(pinocchio::nonLinearEffects(model, data, s.q[i], s.qd[i])[0]); };
+    return batch_ns(r, n, call);
+  }
+  case 4: {
+    auto call = [&](int i) { black_box(pinocchio::computeCoriolisMatrix(model, data, s.q[i], s.qd[i])(0, 0)); };
+    return batch_ns(r, n, call);
+  }
+  case 5: {
+    // Linear velocity of the frame's origin over angular velocity, world axes: our
+    // Expressed::World.
+    auto call = [&](int i) {
+      pinocchio::computeFrameJacobian(model, data, s.q[i], b.frame, pinocchio::LOCAL_WORLD_ALIGNED, b.J);
+      black_box(b.J(0, 0));
+    };
+    return batch_ns(r, n, call);
+  }
+  case 6: {
+    auto call = [&](int i) { black_box(pinocchio::crba(model, data, s.q[i])(0, 0)); };
+    return batch_ns(r, n, call);
+  }
+  default:
+    return std::nan("");
+  }
+}
+
+void lagrange_bench_close(void * bench)
+{
+  delete static_cast<Bench *>(bench);
+}
 }
