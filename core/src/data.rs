@@ -74,6 +74,9 @@ pub struct Data {
     /// motion's `[angular; linear]` order, so that S · Iᶜ S is three two-lane products):
     /// [`crate::crba`].
     pub(crate) composite_force: Vec<[f64x2; 3]>,
+    /// Per body, (sin, cos) of its joint angle (revolute joints; others unused), for a
+    /// placement pass that takes the sines two at a time.
+    pub(crate) sin_cos: Vec<(f64, f64)>,
     /// Composite inertias of the subtrees in world axes (about the world origin):
     /// [`crate::crba`], [`crate::christoffel_symbols`], [`crate::coriolis_matrix`].
     pub composite_world: Vec<SpatialInertia>,
@@ -127,6 +130,7 @@ impl Data {
             jacobian_dot: Matrix6xX::zeros(nv),
             s_world: vec![Motion::zero(); nv],
             composite_force: vec![[f64x2::ZERO; 3]; nv],
+            sin_cos: vec![(0.0, 1.0); model.n_bodies()],
             composite_world: vec![SpatialInertia::zero(); nb],
             s_dot_world: vec![Motion::zero(); nv],
             coriolis_composite: vec![Default::default(); nb],

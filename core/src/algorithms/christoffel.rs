@@ -17,10 +17,10 @@
 use nalgebra::DVector;
 
 use super::check;
-use super::kinematics::place_body;
+use super::kinematics::placement;
 use crate::data::Data;
 use crate::model::Model;
-use crate::spatial::SpatialInertia;
+use crate::spatial::{SpatialInertia, sin_cos, sin_cos_pair};
 
 /// Prepares `data.s_world` (per velocity coordinate) and `data.composite_world`
 /// (per body, the subtree's composite inertia) for configuration `q`.
@@ -36,15 +36,45 @@ pub(crate) fn prepare(model: &Model, data: &mut Data, q: &DVector<f64>) {
 #[inline(always)]
 pub(crate) fn world_bodies(model: &Model, data: &mut Data, q: &DVector<f64>) {
     check::configuration(model, q);
+    joint_sines(model, data, q);
     for i in 1..model.n_bodies() {
-        place_body(model, data, q, i);
-        let x = data.x_world_body[i];
         let joint = model.joint(i);
+        let x_parent_body = if joint.kind.is_rotational() {
+            let (s, c) = data.sin_cos[i];
+            joint.x_parent_body_rotated(s, c)
+        } else {
+            placement(model, q, i)
+        };
+        data.x_parent_body[i] = x_parent_body;
+        let x = data.x_world_body[model.parent(i)] * x_parent_body;
+        data.x_world_body[i] = x;
         let iv = model.idx_v(i - 1);
         for c in 0..joint.kind.nv() {
             data.s_world[iv + c] = joint.subspace_column_in(&x, c);
         }
         data.composite_world[i] = model.inertia_in(i, &x);
+    }
+}
+
+/// `data.sin_cos[i]` for every revolute body `i` at `q`, two joints per call of
+/// [`sin_cos_pair`]: independent of the placements, so the two lanes' polynomials and
+/// the next pair's overlap the rest of the pass.
+#[inline(always)]
+fn joint_sines(model: &Model, data: &mut Data, q: &DVector<f64>) {
+    let angle = |i: usize| q[model.idx_q(i - 1)];
+    let mut pending = None;
+    for i in (1..model.n_bodies()).filter(|&i| model.joint(i).kind.is_rotational()) {
+        match pending.take() {
+            None => pending = Some(i),
+            Some(j) => {
+                let (s, c) = sin_cos_pair([angle(j), angle(i)]);
+                data.sin_cos[j] = (s[0], c[0]);
+                data.sin_cos[i] = (s[1], c[1]);
+            }
+        }
+    }
+    if let Some(j) = pending {
+        data.sin_cos[j] = sin_cos(angle(j));
     }
 }
 

@@ -3,7 +3,7 @@
 use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
 
 use crate::actuator::Actuator;
-use crate::spatial::{Force, Motion, Transform};
+use crate::spatial::{Force, Motion, Transform, sin_cos};
 
 /// The kind of a moving joint.
 ///
@@ -42,6 +42,7 @@ impl JointKind {
     }
 
     /// Whether the joint rotates about one axis (revolute or continuous).
+    #[inline]
     pub fn is_rotational(&self) -> bool {
         matches!(self, JointKind::Revolute | JointKind::Continuous)
     }
@@ -149,8 +150,8 @@ impl Joint {
     pub fn x_parent_body(&self, q: &[f64]) -> Transform {
         match self.kind {
             JointKind::Revolute | JointKind::Continuous => {
-                let (s, c) = libm::sincos(q[0]);
-                self.x_parent_joint.rotated_about(&self.axis, s, c)
+                let (s, c) = sin_cos(q[0]);
+                self.x_parent_body_rotated(s, c)
             }
             JointKind::Prismatic => {
                 let x = &self.x_parent_joint;
@@ -158,6 +159,13 @@ impl Joint {
             }
             JointKind::Spherical | JointKind::FreeFlyer => self.x_parent_joint * self.joint_transform_of(q),
         }
+    }
+
+    /// [`Self::x_parent_body`] of a revolute joint from the sine and cosine of its angle
+    /// ([`crate::spatial::sin_cos`], or [`crate::spatial::sin_cos_pair`] for two joints).
+    #[inline(always)]
+    pub fn x_parent_body_rotated(&self, sin: f64, cos: f64) -> Transform {
+        self.x_parent_joint.rotated_about(&self.axis, sin, cos)
     }
 
     /// Column `c` of the motion subspace `S` (6 × nv) in the joint frame: the spatial

@@ -7,10 +7,12 @@ mod factored_inertia;
 mod force;
 mod inertia;
 mod motion;
+mod sin_cos;
 mod transform;
 
 pub(crate) use factored_inertia::FactoredInertia;
 pub use force::Force;
 pub use inertia::{SpatialInertia, steiner};
 pub use motion::Motion;
+pub use sin_cos::{REDUCTION_LIMIT, sin_cos, sin_cos_pair};
 pub use transform::{Transform, axis_angle_matrix, skew};
