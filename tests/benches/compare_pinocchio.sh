@@ -104,24 +104,25 @@ rows = [("rnea", "rnea"), ("crba (symmetric)", "crba"), ("aba", "aba"),
         ("bias / nonLinearEffects", "bias"), ("coriolis_matrix", "coriolis"),
         ("frame_jacobian (world)", "jacobian")]
 print(f"median over {repeats} runs of each run's median ns per call; the ratio: the median over")
-print("the runs of the median of a run's batch ratios (each Pinocchio batch right after ours);")
-print("the last column: the lowest and highest batch ratio of all runs")
-print("| robot (nv) | algorithm | Lagrange ns | Pinocchio ns | Lagrange / Pinocchio | batches |")
-print("| --- | --- | ---: | ---: | ---: | ---: |")
+print("the runs of the median of a run's batch ratios (each Pinocchio batch right after ours),")
+print("then the lowest and highest of the runs' ratios, and of all runs' batch ratios")
+print("| robot (nv) | algorithm | Lagrange ns | Pinocchio ns | Lagrange / Pinocchio | runs | batches |")
+print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
 for robot in robots:
     runs = [json.load(open(f"{results}/{robot}.{r}.json")) for r in range(1, repeats + 1)]
     name = f"{runs[0]['model']} ({runs[0]['nv']})"
     for label, key in rows:
         a = statistics.median(o[f"{key}_ns"] for o in runs)
         b = statistics.median(o["against"][f"{key}_ns"] for o in runs)
-        ratio = statistics.median(o["against"]["ratios"][key]["median"] for o in runs)
+        medians = [o["against"]["ratios"][key]["median"] for o in runs]
+        ratio = statistics.median(medians)
         low = min(o["against"]["ratios"][key]["low"] for o in runs)
         high = max(o["against"]["ratios"][key]["high"] for o in runs)
-        print(f"| {name} | {label} | {a:.0f} | {b:.0f} | {ratio:.2f} | {low:.2f}–{high:.2f} |")
+        print(f"| {name} | {label} | {a:.0f} | {b:.0f} | {ratio:.2f} | {min(medians):.2f}–{max(medians):.2f} | {low:.2f}–{high:.2f} |")
     b = statistics.median(o["against"]["crba_upper_ns"] for o in runs)
-    print(f"| {name} | crba, Pinocchio's upper triangle only | | {b:.0f} | | |")
+    print(f"| {name} | crba, Pinocchio's upper triangle only | | {b:.0f} | | | |")
     for label, key in [("step euler", "step_euler_ns"), ("step rk4", "step_rk4_ns"), ("step dopri5", "step_dopri5_ns")]:
         a = statistics.median(o[key] for o in runs)
-        print(f"| {name} | {label} (1 ms; Lagrange only) | {a:.0f} | | | |")
+        print(f"| {name} | {label} (1 ms; Lagrange only) | {a:.0f} | | | | |")
 EOF
 step_end

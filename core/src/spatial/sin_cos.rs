@@ -20,7 +20,8 @@ pub fn sin_cos_pair(x: [f64; 2]) -> ([f64; 2], [f64; 2]) {
     let (mut s, mut c) = (s.to_array(), c.to_array());
     for k in 0..2 {
         // Also NaN and ±∞ (NaN either way).
-        if !(x[k].abs() <= REDUCTION_LIMIT) {
+        let reduced = x[k].abs() <= REDUCTION_LIMIT;
+        if !reduced {
             (s[k], c[k]) = libm::sincos(x[k]);
         }
     }
