@@ -1,13 +1,18 @@
 //! Rigid bodies of the world: static ones and dynamic ones.
 
 use bevy::ecs::component::Component;
+use bevy::ecs::reflect::ReflectComponent;
+use bevy::reflect::Reflect;
+use bevy::reflect::std_traits::ReflectDefault;
 use bevy::transform::components::Transform;
 use lagrange_cad::Surface;
 
 /// A body that never moves (a table, a wall, a step), of the entity's [`crate::Collider`],
 /// placed by its `Transform` (in Bevy's world frame: give the entity no parent). Robots
 /// and [`DynamicBody`]s touch it. Changing it or its collider rebuilds the world.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+/// Reflected as an opaque value (its `Surface` is the importer's type).
+#[derive(Component, Reflect, Clone, Copy, Debug, PartialEq)]
+#[reflect(opaque, Component, Debug, Default, PartialEq, Clone)]
 #[require(Transform)]
 pub struct StaticBody {
     /// Friction coefficient and restitution of its surface (averaged with what touches
@@ -26,8 +31,9 @@ impl Default for StaticBody {
 /// and the plugin writes it in [`crate::LagrangeSystems::Writeback`]. Robots push it
 /// (their contacts are solved by Lagrange), and it touches the ground, static bodies
 /// and other dynamic bodies (rapier's contacts). Changing it or its collider rebuilds
-/// the world, keeping every body's pose and velocity.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+/// the world, keeping every body's pose and velocity. Reflected as an opaque value.
+#[derive(Component, Reflect, Clone, Copy, Debug, PartialEq)]
+#[reflect(opaque, Component, Debug, PartialEq, Clone)]
 #[require(Transform)]
 pub struct DynamicBody {
     /// Its mass, as a density or a total.
@@ -38,7 +44,8 @@ pub struct DynamicBody {
 }
 
 /// How heavy a [`DynamicBody`] is.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Reflect, Clone, Copy, Debug, PartialEq)]
+#[reflect(Debug, PartialEq, Clone)]
 pub enum BodyMass {
     /// \[kg/m³\] density (a 0.1 m cube of 1000 kg/m³ weighs 1 kg).
     Density(f64),

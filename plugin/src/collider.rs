@@ -1,13 +1,16 @@
 //! The shape of a world body.
 
 use bevy::ecs::component::Component;
+use bevy::ecs::reflect::ReflectComponent;
 use bevy::math::Vec3;
+use bevy::reflect::Reflect;
 use parry3d::shape::SharedShape;
 
 /// The collision shape of a [`crate::StaticBody`] or [`crate::DynamicBody`], in the
 /// entity's own frame (its `Transform`'s axes, scale ignored), centred on its origin.
 /// Dimensions in \[m\], `f32` as rapier's and parry's.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+#[derive(Component, Reflect, Clone, Copy, Debug, PartialEq)]
+#[reflect(Component, Debug, PartialEq, Clone)]
 pub enum Collider {
     /// A box.
     Cuboid {

@@ -2,7 +2,10 @@
 
 use bevy::ecs::component::Component;
 use bevy::ecs::entity::Entity;
+use bevy::ecs::reflect::ReflectComponent;
 use bevy::ecs::system::{Query, Res};
+use bevy::reflect::Reflect;
+use bevy::reflect::std_traits::ReflectDefault;
 use lagrange::contact::Touches;
 use nalgebra::Vector3;
 
@@ -11,8 +14,9 @@ use crate::{LagrangeWorld, RobotSimulation};
 /// The contacts of a robot in the last fixed step (its last core step), written in
 /// [`crate::LagrangeSystems::Writeback`]; empty when the robot is not in a world
 /// ([`LagrangeWorld`]). Points, normals and forces are in the physics world's frame (z
-/// up; the robot's model frame), SI units.
-#[derive(Component, Clone, Debug, Default, PartialEq)]
+/// up; the robot's model frame), SI units. Reflected as an opaque value (nalgebra vectors).
+#[derive(Component, Reflect, Clone, Debug, Default, PartialEq)]
+#[reflect(opaque, Component, Debug, Default, PartialEq, Clone)]
 pub struct RobotContacts(pub Vec<RobotContact>);
 
 /// One contact of a robot.

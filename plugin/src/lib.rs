@@ -78,6 +78,7 @@ mod convert;
 mod gizmos;
 mod ground;
 mod guard;
+mod joints;
 mod loader;
 #[cfg(feature = "render")]
 pub mod mesh;
@@ -102,9 +103,26 @@ pub use contacts::{RobotContact, RobotContacts, Touching};
 pub use gizmos::LagrangeGizmos;
 pub use ground::Ground;
 pub use guard::RobotDiverged;
+pub use joints::{JointDrive, JointEffort, JointPosition, JointVelocity, MotorCurrent, RobotJoint, RobotJoints};
 pub use loader::{RobotAssetLoader, RobotLoadError};
 pub use plugin::{LagrangePlugin, LagrangeSettings};
 pub use sets::LagrangeSystems;
 pub use simulation::RobotSimulation;
 pub use spawn::RobotSpawnFailed;
 pub use world::{LagrangeWorld, WORLD_GRAVITY};
+
+/// What a user of the plugin needs, with the core's types that appear in its components
+/// (`use bevy_lagrange::prelude::*;`: no direct dependency on `lagrange` needed).
+pub mod prelude {
+    pub use crate::{
+        Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort, JointPosition,
+        JointState, JointVelocity, LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, Robot, RobotAsset,
+        RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation, RobotSpawnFailed,
+        StaticBody,
+    };
+    /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or
+    /// position / velocity target) under another name: Bevy's prelude has a `Command`
+    /// trait, and two glob imports of one name would make every use ambiguous.
+    pub use lagrange::simulate::Command as Drive;
+    pub use lagrange::simulate::{Controller, Gains, Integrator};
+}

@@ -4,17 +4,25 @@ use bevy::app::{App, FixedUpdate, Plugin, PreUpdate};
 use bevy::asset::io::file::FileAssetReader;
 use bevy::asset::{AssetApp, AssetPlugin};
 use bevy::ecs::intern::Interned;
+use bevy::ecs::reflect::ReflectResource;
 use bevy::ecs::resource::Resource;
 use bevy::ecs::schedule::{IntoScheduleConfigs, ScheduleLabel};
+use bevy::reflect::Reflect;
 use lagrange::simulate::Integrator;
 
 use crate::contacts::write_contacts;
 use crate::guard::report_failures;
+use crate::joints::{apply_joint_drives, write_joint_components};
 use crate::spawn::{despawn_changed, resolve_builtins, spawn_robots};
 use crate::step::{apply_inputs, step_robots};
 use crate::world::{sync_world, write_body_transforms};
 use crate::writeback::{write_joint_states, write_link_transforms};
-use crate::{Ground, LagrangeSystems, LagrangeWorld, RobotAsset, RobotAssetLoader, RobotDiverged, RobotSpawnFailed};
+use crate::{
+    Actuators, BodyMass, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
+    JointPosition, JointState, JointVelocity, LagrangeSystems, LagrangeWorld, MotorCurrent, Robot, RobotAsset,
+    RobotAssetLoader, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed,
+    StaticBody,
+};
 
 /// Simulates robots with Lagrange in a Bevy app.
 ///
@@ -49,7 +57,9 @@ pub struct LagrangePlugin {
 
 /// The simulation settings of every robot, from [`LagrangePlugin`]; change them at run
 /// time (each robot's simulator is rebuilt, commands, controller and wrenches kept).
-#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+/// Reflected as an opaque value (the core's `Integrator` is not reflected).
+#[derive(Resource, Reflect, Clone, Copy, Debug, PartialEq)]
+#[reflect(opaque, Resource, Debug, PartialEq, Clone)]
 pub struct LagrangeSettings {
     /// Core steps per fixed step (at least 1): each is `Time<Fixed>::timestep() / substeps`.
     pub substeps: u32,
@@ -107,6 +117,27 @@ impl Plugin for LagrangePlugin {
         if let Some(ground) = self.ground {
             app.insert_resource(ground);
         }
+        app.register_type::<Robot>()
+            .register_type::<BuiltinRobot>()
+            .register_type::<JointState>()
+            .register_type::<JointCommand>()
+            .register_type::<Actuators>()
+            .register_type::<RobotRoot>()
+            .register_type::<RobotLink>()
+            .register_type::<RobotJoint>()
+            .register_type::<RobotJoints>()
+            .register_type::<JointPosition>()
+            .register_type::<JointVelocity>()
+            .register_type::<JointEffort>()
+            .register_type::<MotorCurrent>()
+            .register_type::<JointDrive>()
+            .register_type::<RobotContacts>()
+            .register_type::<StaticBody>()
+            .register_type::<DynamicBody>()
+            .register_type::<BodyMass>()
+            .register_type::<Collider>()
+            .register_type::<Ground>()
+            .register_type::<LagrangeSettings>();
         app.init_asset::<RobotAsset>()
             .register_asset_loader(RobotAssetLoader { root })
             .add_message::<RobotDiverged>()
@@ -121,9 +152,17 @@ impl Plugin for LagrangePlugin {
             .add_systems(
                 self.schedule,
                 (
-                    (resolve_builtins, spawn_robots, sync_world, apply_inputs).chain().in_set(LagrangeSystems::Prepare),
+                    (resolve_builtins, spawn_robots, sync_world, apply_inputs, apply_joint_drives)
+                        .chain()
+                        .in_set(LagrangeSystems::Prepare),
                     (step_robots, report_failures).chain().in_set(LagrangeSystems::Step),
-                    (write_joint_states, write_link_transforms, write_body_transforms, write_contacts)
+                    (
+                        write_joint_states,
+                        write_joint_components,
+                        write_link_transforms,
+                        write_body_transforms,
+                        write_contacts,
+                    )
                         .chain()
                         .in_set(LagrangeSystems::Writeback),
                 ),

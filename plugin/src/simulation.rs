@@ -164,6 +164,11 @@ impl RobotSimulation {
         self.wrenches.clear();
     }
 
+    /// Sets the command of velocity coordinate `k` (a one-degree-of-freedom joint's).
+    pub(crate) fn set_command(&mut self, k: usize, command: Command) -> Result<(), SimError> {
+        self.simulator.set_command(k, command)
+    }
+
     /// Sets every joint's command (model joint order).
     pub(crate) fn set_commands(&mut self, commands: &[Command]) -> Result<(), SimError> {
         self.simulator.set_commands(commands)

@@ -25,8 +25,8 @@ use crate::convert::{to_bevy, up_rotation};
 #[cfg(feature = "render")]
 use crate::visuals::{VisualAssets, VisualCache};
 use crate::{
-    Actuators, BuiltinRobot, JointCommand, JointState, LagrangeSettings, Robot, RobotAsset, RobotContacts, RobotLink,
-    RobotRoot, RobotSimulation,
+    Actuators, BuiltinRobot, JointCommand, JointEffort, JointPosition, JointState, JointVelocity, LagrangeSettings,
+    MotorCurrent, Robot, RobotAsset, RobotContacts, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation,
 };
 
 /// On a robot entity that cannot be spawned (unknown built-in, failed load, a step
@@ -65,6 +65,15 @@ fn spawn_failed(
 
 /// Built-in robots without their asset handle yet.
 type Unresolved = (Without<Robot>, Without<SpawnFailed>);
+
+/// Every robot, spawned (with its simulation and joints) or not, or failed.
+type AnyRobot = (
+    Entity,
+    &'static Robot,
+    Option<&'static RobotSimulation>,
+    Option<&'static SpawnFailed>,
+    Option<&'static RobotJoints>,
+);
 
 /// Robots not spawned yet.
 type Unspawned = (Without<RobotSimulation>, Without<SpawnFailed>);
@@ -167,11 +176,40 @@ pub(crate) fn spawn_robots(
             }
             visuals.spawn(&mut commands, handle.id(), asset, &links);
         }
+        let joint_entities = spawn_joints(&mut commands, entity, &sim);
         let joints = JointState { q: sim.state().q.as_slice().to_vec(), qd: sim.state().qd.as_slice().to_vec() };
         let actuators = Actuators { torque: vec![0.0; nv], current: sim.state().current.as_slice().to_vec() };
         let contacts = RobotContacts::default();
-        commands.entity(entity).insert((sim, joints, actuators, contacts)).insert_if_new(JointCommand::default());
+        commands
+            .entity(entity)
+            .insert((sim, joints, actuators, contacts, RobotJoints(joint_entities)))
+            .insert_if_new(JointCommand::default());
     }
+}
+
+/// One [`RobotJoint`] entity per moving joint of `sim`'s model under `robot`, named as
+/// the joint, with the state components for one-degree-of-freedom joints.
+fn spawn_joints(commands: &mut Commands, robot: Entity, sim: &RobotSimulation) -> Vec<Entity> {
+    let (model, state) = (sim.model(), sim.state());
+    model
+        .joints()
+        .iter()
+        .enumerate()
+        .map(|(index, joint)| {
+            let dof = model.idx_v(index);
+            let mut entity =
+                commands.spawn((ChildOf(robot), RobotJoint { robot, index, dof }, Name::new(joint.name.clone())));
+            if joint.kind.is_scalar() {
+                entity.insert((
+                    JointPosition(state.q[model.idx_q(index)]),
+                    JointVelocity(state.qd[dof]),
+                    JointEffort(0.0),
+                    MotorCurrent(state.current[dof]),
+                ));
+            }
+            entity.id()
+        })
+        .collect()
 }
 
 /// The contact detector of `asset`'s collision shapes (meshes as convex hulls), with
@@ -205,7 +243,7 @@ fn detector(asset: &RobotAsset, q: &DVector<f64>) -> Option<RobotDetector> {
 pub(crate) fn despawn_changed(
     mut commands: Commands,
     mut events: MessageReader<AssetEvent<RobotAsset>>,
-    robots: Query<(Entity, &Robot, Option<&RobotSimulation>, Option<&SpawnFailed>)>,
+    robots: Query<AnyRobot>,
     roots: Query<(Entity, &RobotRoot)>,
     #[cfg(feature = "render")] mut cache: ResMut<VisualCache>,
 ) {
@@ -222,13 +260,18 @@ pub(crate) fn despawn_changed(
             _ => {}
         }
     }
-    for (entity, Robot(handle), sim, failed) in &robots {
+    for (entity, Robot(handle), sim, failed, joints) in &robots {
         let id = handle.id();
         if failed.is_some_and(|f| f.asset != Some(id) || added.contains(&id) || changed.contains(&id)) {
             commands.entity(entity).remove::<SpawnFailed>();
         }
         if sim.is_some_and(|s| s.asset() != id || changed.contains(&id)) {
-            commands.entity(entity).remove::<(RobotSimulation, JointState, JointCommand, Actuators, RobotContacts)>();
+            commands
+                .entity(entity)
+                .remove::<(RobotSimulation, JointState, JointCommand, Actuators, RobotContacts, RobotJoints)>();
+            for &joint in joints.map(|j| &j.0[..]).unwrap_or_default() {
+                commands.entity(joint).despawn();
+            }
             for (root, _) in roots.iter().filter(|(_, r)| r.robot == entity) {
                 commands.entity(root).despawn();
             }

@@ -3,6 +3,8 @@
 mod assets;
 mod commands;
 mod common;
+mod joints;
 mod matches_core;
 mod nan_guard;
+mod reflect;
 mod world;
