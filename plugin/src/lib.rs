@@ -78,6 +78,7 @@ mod convert;
 mod gizmos;
 mod ground;
 mod guard;
+mod interpolation;
 mod joints;
 mod loader;
 #[cfg(feature = "render")]
@@ -103,6 +104,7 @@ pub use contacts::{RobotContact, RobotContacts, Touching};
 pub use gizmos::LagrangeGizmos;
 pub use ground::Ground;
 pub use guard::RobotDiverged;
+pub use interpolation::NoInterpolation;
 pub use joints::{JointDrive, JointEffort, JointPosition, JointVelocity, MotorCurrent, RobotJoint, RobotJoints};
 pub use loader::{RobotAssetLoader, RobotLoadError};
 pub use plugin::{LagrangePlugin, LagrangeSettings};
@@ -116,9 +118,9 @@ pub use world::{LagrangeWorld, WORLD_GRAVITY};
 pub mod prelude {
     pub use crate::{
         Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort, JointPosition,
-        JointState, JointVelocity, LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, Robot, RobotAsset,
-        RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation, RobotSpawnFailed,
-        StaticBody,
+        JointState, JointVelocity, LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation,
+        Robot, RobotAsset, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot,
+        RobotSimulation, RobotSpawnFailed, StaticBody,
     };
     /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or
     /// position / velocity target) under another name: Bevy's prelude has a `Command`

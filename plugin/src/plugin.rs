@@ -1,6 +1,6 @@
 //! The plugin: assets, components, system sets and their systems.
 
-use bevy::app::{App, FixedUpdate, Plugin, PreUpdate};
+use bevy::app::{App, FixedUpdate, Plugin, PreUpdate, RunFixedMainLoop, RunFixedMainLoopSystems};
 use bevy::asset::io::file::FileAssetReader;
 use bevy::asset::{AssetApp, AssetPlugin};
 use bevy::ecs::intern::Interned;
@@ -12,6 +12,7 @@ use lagrange::simulate::Integrator;
 
 use crate::contacts::write_contacts;
 use crate::guard::report_failures;
+use crate::interpolation::{Interpolation, interpolate_links};
 use crate::joints::{apply_joint_drives, write_joint_components};
 use crate::spawn::{despawn_changed, resolve_builtins, spawn_robots};
 use crate::step::{apply_inputs, step_robots};
@@ -53,6 +54,7 @@ pub struct LagrangePlugin {
     substeps: u32,
     integrator: Integrator,
     ground: Option<Ground>,
+    interpolation: Option<bool>,
 }
 
 /// The simulation settings of every robot, from [`LagrangePlugin`]; change them at run
@@ -78,7 +80,13 @@ impl LagrangePlugin {
     /// well over a hundred robots fit on one core, and the motion is fourth-order
     /// accurate, as the `lagrange` tool's default).
     pub fn new() -> Self {
-        Self { schedule: FixedUpdate.intern(), substeps: 1, integrator: Integrator::Rk4, ground: None }
+        Self {
+            schedule: FixedUpdate.intern(),
+            substeps: 1,
+            integrator: Integrator::Rk4,
+            ground: None,
+            interpolation: None,
+        }
     }
 
     /// Runs the systems in `label` instead of [`FixedUpdate`] (for example
@@ -98,6 +106,19 @@ impl LagrangePlugin {
     /// and bodies then live in a [`LagrangeWorld`] and stand on it.
     pub fn with_ground(mut self, height: f64) -> Self {
         self.ground = Some(Ground::at(height));
+        self
+    }
+
+    /// Whether the links' `Transform`s are blended between the last two fixed steps
+    /// every frame (after the fixed main loop), so that motion is smooth whatever the
+    /// frame rate: the drawn pose lags the physics by one step. By default on when the
+    /// plugin runs in [`FixedUpdate`] in an app that renders (the `render` feature and
+    /// Bevy's `Assets<Mesh>`), off otherwise, so a headless run reads each step's poses
+    /// as they are. Inside the fixed schedule, after [`LagrangeSystems::Writeback`], a
+    /// link's `Transform` is always the step's pose. A robot entity with
+    /// [`crate::NoInterpolation`] opts out.
+    pub fn with_interpolation(mut self, on: bool) -> Self {
+        self.interpolation = Some(on);
         self
     }
 
@@ -144,6 +165,8 @@ impl Plugin for LagrangePlugin {
             .add_message::<RobotSpawnFailed>()
             .insert_resource(LagrangeSettings { substeps: self.substeps, integrator: self.integrator })
             .init_resource::<LagrangeWorld>()
+            .insert_resource(Interpolation(self.interpolation.unwrap_or(false)))
+            .add_systems(RunFixedMainLoop, interpolate_links.in_set(RunFixedMainLoopSystems::AfterFixedMainLoop))
             .configure_sets(
                 self.schedule,
                 (LagrangeSystems::Prepare, LagrangeSystems::Step, LagrangeSystems::Writeback).chain(),
@@ -180,6 +203,19 @@ impl Plugin for LagrangePlugin {
                     .after(TransformSystems::Propagate)
                     .run_if(resource_exists::<GizmoConfigStore>),
             );
+        }
+    }
+
+    fn finish(&self, app: &mut App) {
+        // The default: on in a rendering app with the fixed schedule (the renderer's
+        // assets exist only once every plugin is built).
+        if self.interpolation.is_none() {
+            #[cfg(feature = "render")]
+            let renders = app.world().contains_resource::<bevy::asset::Assets<bevy::mesh::Mesh>>();
+            #[cfg(not(feature = "render"))]
+            let renders = false;
+            let fixed = self.schedule == FixedUpdate.intern();
+            app.insert_resource(Interpolation(renders && fixed));
         }
     }
 }

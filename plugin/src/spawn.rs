@@ -22,6 +22,7 @@ use lagrange_rapier::contact::RobotDetector;
 use nalgebra::DVector;
 
 use crate::convert::{to_bevy, up_rotation};
+use crate::interpolation::StepPoses;
 #[cfg(feature = "render")]
 use crate::visuals::{VisualAssets, VisualCache};
 use crate::{
@@ -163,7 +164,7 @@ pub(crate) fn spawn_robots(
             .map(|body| {
                 let pose = sim.body_pose(body).map(to_bevy).unwrap_or_default();
                 let name = Name::new(asset.model().body_name(body).to_string());
-                commands.spawn((ChildOf(root), RobotLink { robot: entity, body }, pose, name)).id()
+                commands.spawn((ChildOf(root), RobotLink { robot: entity, body }, pose, StepPoses::at(pose), name)).id()
             })
             .collect();
         #[cfg(feature = "render")]

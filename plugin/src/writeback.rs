@@ -4,6 +4,7 @@ use bevy::ecs::system::Query;
 use bevy::transform::components::Transform;
 
 use crate::convert::to_bevy;
+use crate::interpolation::StepPoses;
 use crate::{Actuators, JointState, RobotLink, RobotSimulation};
 
 /// Copies each robot's state into [`JointState`] and [`Actuators`], in parallel.
@@ -20,14 +21,20 @@ pub(crate) fn write_joint_states(mut robots: Query<(&RobotSimulation, &mut Joint
 }
 
 /// Sets each moving link entity's `Transform` to its body's pose in the model's frame
-/// (body 0, the base, stays where it was spawned).
-pub(crate) fn write_link_transforms(robots: Query<&RobotSimulation>, mut links: Query<(&RobotLink, &mut Transform)>) {
-    links.par_iter_mut().for_each(|(link, mut transform)| {
+/// and keeps the pose before it for [`crate::interpolation`] (body 0, the base, stays
+/// where it was spawned).
+pub(crate) fn write_link_transforms(
+    robots: Query<&RobotSimulation>,
+    mut links: Query<(&RobotLink, &mut Transform, &mut StepPoses)>,
+) {
+    links.par_iter_mut().for_each(|(link, mut transform, mut poses)| {
         if link.body == 0 {
             return;
         }
         if let Some(pose) = robots.get(link.robot).ok().and_then(|sim| sim.body_pose(link.body)) {
-            *transform = to_bevy(pose);
+            let pose = to_bevy(pose);
+            poses.push(pose);
+            *transform = pose;
         }
     });
 }

@@ -3,6 +3,7 @@
 mod assets;
 mod commands;
 mod common;
+mod interpolation;
 mod joints;
 mod matches_core;
 mod nan_guard;
