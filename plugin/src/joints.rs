@@ -3,6 +3,8 @@
 use bevy::ecs::change_detection::{DetectChanges, DetectChangesMut, Ref};
 use bevy::ecs::component::Component;
 use bevy::ecs::entity::Entity;
+use bevy::ecs::message::{Message, MessageWriter};
+use bevy::ecs::name::Name;
 use bevy::ecs::reflect::ReflectComponent;
 use bevy::ecs::system::Query;
 use bevy::log::warn;
@@ -65,6 +67,59 @@ pub struct MotorCurrent(pub f64);
 #[derive(Component, Reflect, Clone, Copy, Debug, PartialEq)]
 #[reflect(opaque, Component, Debug, PartialEq, Clone)]
 pub struct JointDrive(pub Command);
+
+/// Sent (read it with `MessageReader<JointLimitReached>`) when a one-degree-of-freedom
+/// joint with enforced position limits reaches one: once as its position gets to or
+/// beyond the limit, again only after it has come back inside.
+#[derive(Message, Clone, Debug, PartialEq)]
+pub struct JointLimitReached {
+    /// The robot entity.
+    pub robot: Entity,
+    /// The joint's [`RobotJoint`] entity.
+    pub joint: Entity,
+    /// The joint's name.
+    pub name: String,
+    /// \[rad or m\] the limit reached (the lower or the upper one).
+    pub limit: f64,
+    /// \[rad or m\] the joint's position at the end of the step.
+    pub position: f64,
+}
+
+/// Whether a joint was at (or beyond) a position limit after the last step.
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct AtLimit(bool);
+
+/// Sends [`JointLimitReached`] for each joint that got to a limit in the last step.
+pub(crate) fn report_joint_limits(
+    robots: Query<&RobotSimulation>,
+    mut joints: Query<(Entity, &RobotJoint, &Name, &JointPosition, &mut AtLimit)>,
+    mut out: MessageWriter<JointLimitReached>,
+) {
+    for (entity, joint, name, position, mut at_limit) in &mut joints {
+        let Ok(sim) = robots.get(joint.robot) else { continue };
+        let Some(limits) = sim.model().joints()[joint.index].limits.filter(|l| l.enforced) else { continue };
+        let q = position.0;
+        let reached = if q <= limits.lower {
+            Some(limits.lower)
+        } else if q >= limits.upper {
+            Some(limits.upper)
+        } else {
+            None
+        };
+        if let Some(limit) = reached
+            && !at_limit.0
+        {
+            out.write(JointLimitReached {
+                robot: joint.robot,
+                joint: entity,
+                name: name.to_string(),
+                limit,
+                position: q,
+            });
+        }
+        at_limit.set_if_neq(AtLimit(reached.is_some()));
+    }
+}
 
 /// Applies each changed [`JointDrive`] to its robot.
 pub(crate) fn apply_joint_drives(

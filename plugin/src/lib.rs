@@ -70,6 +70,7 @@
 
 mod asset;
 mod bodies;
+mod clock;
 mod collider;
 mod components;
 mod contacts;
@@ -97,6 +98,7 @@ mod writeback;
 
 pub use asset::RobotAsset;
 pub use bodies::{BodyMass, DynamicBody, StaticBody};
+pub use clock::LagrangeClock;
 pub use collider::Collider;
 pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, RobotLink, RobotRoot};
 pub use contacts::{RobotContact, RobotContacts, Touching};
@@ -105,22 +107,24 @@ pub use gizmos::LagrangeGizmos;
 pub use ground::Ground;
 pub use guard::RobotDiverged;
 pub use interpolation::NoInterpolation;
-pub use joints::{JointDrive, JointEffort, JointPosition, JointVelocity, MotorCurrent, RobotJoint, RobotJoints};
+pub use joints::{
+    JointDrive, JointEffort, JointLimitReached, JointPosition, JointVelocity, MotorCurrent, RobotJoint, RobotJoints,
+};
 pub use loader::{RobotAssetLoader, RobotLoadError};
 pub use plugin::{LagrangePlugin, LagrangeSettings};
 pub use sets::LagrangeSystems;
 pub use simulation::RobotSimulation;
-pub use spawn::RobotSpawnFailed;
+pub use spawn::{RobotSpawnFailed, RobotSpawned};
 pub use world::{LagrangeWorld, WORLD_GRAVITY};
 
 /// What a user of the plugin needs, with the core's types that appear in its components
 /// (`use bevy_lagrange::prelude::*;`: no direct dependency on `lagrange` needed).
 pub mod prelude {
     pub use crate::{
-        Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort, JointPosition,
-        JointState, JointVelocity, LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation,
-        Robot, RobotAsset, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot,
-        RobotSimulation, RobotSpawnFailed, StaticBody,
+        Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
+        JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangePlugin, LagrangeSettings,
+        LagrangeSystems, MotorCurrent, NoInterpolation, Robot, RobotAsset, RobotContacts, RobotDiverged, RobotJoint,
+        RobotJoints, RobotLink, RobotRoot, RobotSimulation, RobotSpawnFailed, RobotSpawned, StaticBody,
     };
     /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or
     /// position / velocity target) under another name: Bevy's prelude has a `Command`

@@ -10,19 +10,20 @@ use bevy::ecs::schedule::{IntoScheduleConfigs, ScheduleLabel};
 use bevy::reflect::Reflect;
 use lagrange::simulate::Integrator;
 
+use crate::clock::{StepThisRun, stepping, tick};
 use crate::contacts::write_contacts;
 use crate::guard::report_failures;
 use crate::interpolation::{Interpolation, interpolate_links};
-use crate::joints::{apply_joint_drives, write_joint_components};
+use crate::joints::{apply_joint_drives, report_joint_limits, write_joint_components};
 use crate::spawn::{despawn_changed, resolve_builtins, spawn_robots};
 use crate::step::{apply_inputs, step_robots};
 use crate::world::{sync_world, write_body_transforms};
 use crate::writeback::{write_joint_states, write_link_transforms};
 use crate::{
     Actuators, BodyMass, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
-    JointPosition, JointState, JointVelocity, LagrangeSystems, LagrangeWorld, MotorCurrent, Robot, RobotAsset,
-    RobotAssetLoader, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed,
-    StaticBody,
+    JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeSystems, LagrangeWorld,
+    MotorCurrent, NoInterpolation, Robot, RobotAsset, RobotAssetLoader, RobotContacts, RobotDiverged, RobotJoint,
+    RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed, RobotSpawned, StaticBody,
 };
 
 /// Simulates robots with Lagrange in a Bevy app.
@@ -158,11 +159,17 @@ impl Plugin for LagrangePlugin {
             .register_type::<BodyMass>()
             .register_type::<Collider>()
             .register_type::<Ground>()
-            .register_type::<LagrangeSettings>();
+            .register_type::<NoInterpolation>()
+            .register_type::<LagrangeSettings>()
+            .register_type::<LagrangeClock>();
         app.init_asset::<RobotAsset>()
             .register_asset_loader(RobotAssetLoader { root })
             .add_message::<RobotDiverged>()
             .add_message::<RobotSpawnFailed>()
+            .add_message::<RobotSpawned>()
+            .add_message::<JointLimitReached>()
+            .init_resource::<LagrangeClock>()
+            .init_resource::<StepThisRun>()
             .insert_resource(LagrangeSettings { substeps: self.substeps, integrator: self.integrator })
             .init_resource::<LagrangeWorld>()
             .insert_resource(Interpolation(self.interpolation.unwrap_or(false)))
@@ -178,10 +185,13 @@ impl Plugin for LagrangePlugin {
                     (resolve_builtins, spawn_robots, sync_world, apply_inputs, apply_joint_drives)
                         .chain()
                         .in_set(LagrangeSystems::Prepare),
-                    (step_robots, report_failures).chain().in_set(LagrangeSystems::Step),
+                    (tick, (step_robots, report_failures).chain().run_if(stepping))
+                        .chain()
+                        .in_set(LagrangeSystems::Step),
                     (
                         write_joint_states,
                         write_joint_components,
+                        report_joint_limits,
                         write_link_transforms,
                         write_body_transforms,
                         write_contacts,

@@ -13,7 +13,6 @@ use bevy::ecs::name::Name;
 use bevy::ecs::query::Without;
 use bevy::ecs::system::{Commands, Local, Query, Res, ResMut};
 use bevy::log::{error, info, warn};
-use bevy::time::{Fixed, Time};
 use bevy::transform::components::Transform;
 use lagrange::Model;
 use lagrange::simulate::SimState;
@@ -21,13 +20,15 @@ use lagrange_rapier::collision::MeshMode;
 use lagrange_rapier::contact::RobotDetector;
 use nalgebra::DVector;
 
+use crate::clock::CoreStep;
 use crate::convert::{to_bevy, up_rotation};
 use crate::interpolation::StepPoses;
+use crate::joints::AtLimit;
 #[cfg(feature = "render")]
 use crate::visuals::{VisualAssets, VisualCache};
 use crate::{
-    Actuators, BuiltinRobot, JointCommand, JointEffort, JointPosition, JointState, JointVelocity, LagrangeSettings,
-    MotorCurrent, Robot, RobotAsset, RobotContacts, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation,
+    Actuators, BuiltinRobot, JointCommand, JointEffort, JointPosition, JointState, JointVelocity, MotorCurrent, Robot,
+    RobotAsset, RobotContacts, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation,
 };
 
 /// On a robot entity that cannot be spawned (unknown built-in, failed load, a step
@@ -48,6 +49,16 @@ pub struct RobotSpawnFailed {
     pub robot: Entity,
     /// Why it was not spawned.
     pub message: String,
+}
+
+/// Sent once when a robot has spawned: its simulation, joints and links exist (from
+/// the next system on). Read it with `MessageReader<RobotSpawned>`.
+#[derive(Message, Clone, Debug, PartialEq)]
+pub struct RobotSpawned {
+    /// The robot entity.
+    pub robot: Entity,
+    /// The model's name.
+    pub name: String,
 }
 
 /// Logs and reports a robot that cannot be spawned, and marks it so that it is not
@@ -114,13 +125,12 @@ pub(crate) fn spawn_robots(
     robots: Query<(Entity, &Robot, Option<&JointState>), Unspawned>,
     assets: Res<Assets<RobotAsset>>,
     server: Res<AssetServer>,
-    (settings, time): (Res<LagrangeSettings>, Res<Time<Fixed>>),
-    mut failed: MessageWriter<RobotSpawnFailed>,
+    step: CoreStep,
+    (mut failed, mut spawned): (MessageWriter<RobotSpawnFailed>, MessageWriter<RobotSpawned>),
     mut shared: Local<HashMap<AssetId<RobotAsset>, Arc<Model>>>,
     #[cfg(feature = "render")] mut visuals: VisualAssets,
 ) {
-    let substeps = settings.substeps.max(1);
-    let dt = time.timestep().as_secs_f64() / f64::from(substeps);
+    let (dt, settings) = (step.dt(), &step.settings);
     for (entity, Robot(handle), joints) in &robots {
         let Some(asset) = assets.get(handle) else {
             if let bevy::asset::LoadState::Failed(e) = server.load_state(handle) {
@@ -185,6 +195,7 @@ pub(crate) fn spawn_robots(
             .entity(entity)
             .insert((sim, joints, actuators, contacts, RobotJoints(joint_entities)))
             .insert_if_new(JointCommand::default());
+        spawned.write(RobotSpawned { robot: entity, name: asset.name().to_string() });
     }
 }
 
@@ -206,6 +217,7 @@ fn spawn_joints(commands: &mut Commands, robot: Entity, sim: &RobotSimulation) -
                     JointVelocity(state.qd[dof]),
                     JointEffort(0.0),
                     MotorCurrent(state.current[dof]),
+                    AtLimit::default(),
                 ));
             }
             entity.id()

@@ -2,14 +2,14 @@
 
 use bevy::ecs::change_detection::{DetectChanges, Ref};
 use bevy::ecs::entity::Entity;
-use bevy::ecs::system::{Local, Query, Res, ResMut};
+use bevy::ecs::system::{Local, Query, ResMut};
 use bevy::log::warn;
-use bevy::time::{Fixed, Time};
 use bevy::utils::Parallel;
 use lagrange::Model;
 use lagrange::simulate::Workspace;
 
-use crate::{JointCommand, JointState, LagrangeSettings, LagrangeWorld, RobotSimulation};
+use crate::clock::CoreStep;
+use crate::{JointCommand, JointState, LagrangeWorld, RobotSimulation};
 
 /// Applies each changed [`JointCommand`] and teleports each robot whose
 /// [`JointState`] was written with other values than its simulated state.
@@ -38,20 +38,17 @@ pub(crate) fn apply_inputs(mut robots: Query<(Entity, &mut RobotSimulation, Ref<
 }
 
 /// Advances every robot by one fixed step: `substeps` core steps of
-/// `Time<Fixed>::timestep() / substeps`. Alone (no [`LagrangeWorld`]), in parallel,
+/// `Time<Fixed>::timestep() × time_scale / substeps` ([`crate::LagrangeClock`]). Alone (no [`LagrangeWorld`]), in parallel,
 /// each thread stepping its robots in its own [`Workspace`] per model shape (a crowd's
 /// step buffers stay in the threads' caches); in a world, every robot in turn at each
 /// core step, with its contacts, then the world's bodies.
 pub(crate) fn step_robots(
-    settings: Res<LagrangeSettings>,
-    time: Res<Time<Fixed>>,
+    step: CoreStep,
     mut physics: ResMut<LagrangeWorld>,
     mut robots: Query<&mut RobotSimulation>,
     workspaces: Local<Parallel<Vec<Workspace>>>,
 ) {
-    let substeps = settings.substeps.max(1);
-    let dt = time.timestep().as_secs_f64() / f64::from(substeps);
-    let integrator = settings.integrator;
+    let (substeps, dt, integrator) = (step.substeps(), step.dt(), step.settings.integrator);
     let Some((world, generation)) = physics.world_mut() else {
         robots.par_iter_mut().for_each(|mut sim| {
             workspaces.scope(|workspaces| {

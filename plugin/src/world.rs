@@ -8,15 +8,15 @@ use bevy::ecs::resource::Resource;
 use bevy::ecs::system::{Query, Res, ResMut};
 use bevy::log::warn;
 use bevy::math::Quat;
-use bevy::time::{Fixed, Time};
 use bevy::transform::components::Transform;
 use lagrange::Transform as Pose;
 use lagrange_rapier::contact::WorldShape;
 use lagrange_rapier::world::{FreeBody, World};
 use nalgebra::Vector3;
 
+use crate::clock::CoreStep;
 use crate::convert::{from_bevy, to_bevy, up_rotation};
-use crate::{Collider, DynamicBody, Ground, LagrangeSettings, StaticBody};
+use crate::{Collider, DynamicBody, Ground, StaticBody};
 
 /// \[m/s²\] gravity of the physics world, its frame: z up, as URDF models (the
 /// robots fall under their own model's gravity, −9.81 m/s² along z for URDF).
@@ -89,13 +89,13 @@ type ChangedBodies = Or<(Changed<Collider>, Changed<StaticBody>, Changed<Dynamic
 pub(crate) fn sync_world(
     mut physics: ResMut<LagrangeWorld>,
     ground: Option<Res<Ground>>,
-    (settings, time): (Res<LagrangeSettings>, Res<Time<Fixed>>),
+    step: CoreStep,
     statics: Query<(Entity, &Collider, &StaticBody, &Transform)>,
     dynamics: Query<(Entity, &Collider, &DynamicBody, &Transform)>,
     changed: Query<(), (ChangedBodies, With<Collider>)>,
     mut removed: (RemovedComponents<Collider>, RemovedComponents<StaticBody>, RemovedComponents<DynamicBody>),
 ) {
-    let dt = time.timestep().as_secs_f64() / f64::from(settings.substeps.max(1));
+    let dt = step.dt();
     let ground = ground.map(|g| *g);
     let removed = removed.0.read().count() + removed.1.read().count() + removed.2.read().count() > 0;
     if physics.built_for == Some((ground, dt)) && changed.is_empty() && !removed {

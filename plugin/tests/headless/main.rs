@@ -1,6 +1,7 @@
 //! Headless tests of the plugin under `MinimalPlugins` (one test binary: Bevy links once).
 
 mod assets;
+mod clock;
 mod commands;
 mod common;
 mod interpolation;
