@@ -1,12 +1,13 @@
-//! The on-screen panel (bevy_ui text, top left): simulated time, real-time
-//! factor, and for each robot its joint angles, joint torques and motor currents,
-//! then the demo's own notes and keys.
+//! The on-screen panel (bevy_ui text, top left): simulated time, the plugin's
+//! diagnostics (real-time factor, step time), and for each robot its joint angles,
+//! joint torques and motor currents, then the demo's own notes and keys.
 
+use bevy::diagnostic::{DiagnosticPath, DiagnosticsStore};
 use bevy::prelude::*;
 use bevy::text::FontSize;
 
 use crate::drive::DriveStatus;
-use bevy_lagrange::{Actuators, JointState, RobotSimulation};
+use bevy_lagrange::{Actuators, JointState, LagrangeDiagnosticsPlugin, RobotSimulation};
 
 /// What a demo adds to the panel: a title, notes that it may update every frame
 /// (inputs, extra readings), and its keys.
@@ -24,15 +25,6 @@ pub struct PanelText {
 #[derive(Component)]
 struct Panel;
 
-/// The smoothed ratio of simulated to wall time.
-#[derive(Resource, Default, Debug)]
-struct RealTimeFactor {
-    /// Last (sim time \[s\], wall time \[s\]) sample.
-    last: Option<(f64, f64)>,
-    /// Exponentially smoothed ratio.
-    smoothed: Option<f64>,
-}
-
 /// Spawns the panel and keeps it up to date.
 pub struct PanelPlugin {
     /// Whether the panel is shown (it is updated either way).
@@ -45,8 +37,10 @@ struct PanelVisible(bool);
 
 impl Plugin for PanelPlugin {
     fn build(&self, app: &mut App) {
+        if !app.is_plugin_added::<LagrangeDiagnosticsPlugin>() {
+            app.add_plugins(LagrangeDiagnosticsPlugin);
+        }
         app.init_resource::<PanelText>()
-            .init_resource::<RealTimeFactor>()
             .insert_resource(PanelVisible(self.visible))
             .add_systems(Startup, spawn_panel)
             .add_systems(Update, update_panel);
@@ -77,8 +71,7 @@ fn update_panel(
     mut panel: Query<&mut Text, With<Panel>>,
     robots: Query<(Option<&Name>, &JointState, &Actuators, &RobotSimulation)>,
     text: Res<PanelText>,
-    real: Res<Time<Real>>,
-    mut factor: ResMut<RealTimeFactor>,
+    diagnostics: Res<DiagnosticsStore>,
     drive: Option<Res<DriveStatus>>,
 ) {
     let Ok(mut panel) = panel.single_mut() else { return };
@@ -91,8 +84,10 @@ fn update_panel(
         .collect();
     blocks.sort_by(|a, b| a.0.cmp(&b.0));
     let sim_time = robots.iter().map(|(_, _, _, sim)| sim.state().time).fold(0.0, f64::max);
-    let rtf = factor.update(sim_time, real.elapsed_secs_f64());
-    let mut lines = vec![text.title.clone(), header(sim_time, rtf)];
+    let smoothed = |path: DiagnosticPath| diagnostics.get(&path).and_then(|d| d.smoothed());
+    let rtf = smoothed(LagrangeDiagnosticsPlugin::REAL_TIME_FACTOR);
+    let step_ms = smoothed(LagrangeDiagnosticsPlugin::STEP_TIME);
+    let mut lines = vec![text.title.clone(), header(sim_time, rtf, step_ms)];
     if blocks.len() > 2 {
         // One line per robot.
         let width = blocks.iter().map(|(name, _)| name.len()).max().unwrap_or(0);
@@ -124,27 +119,11 @@ fn update_panel(
     }
 }
 
-/// `sim t = … s   real time ×…`.
-fn header(sim_time: f64, rtf: Option<f64>) -> String {
-    match rtf {
-        Some(rtf) => format!("sim t = {sim_time:7.3} s   real-time factor {rtf:5.2}"),
-        None => format!("sim t = {sim_time:7.3} s   real-time factor    -"),
-    }
-}
-
-impl RealTimeFactor {
-    /// Takes a sample and returns the smoothed ratio Δsim / Δwall.
-    fn update(&mut self, sim: f64, wall: f64) -> Option<f64> {
-        if let Some((last_sim, last_wall)) = self.last {
-            let dt = wall - last_wall;
-            if dt > 0.0 && sim >= last_sim {
-                let ratio = (sim - last_sim) / dt;
-                self.smoothed = Some(self.smoothed.map_or(ratio, |s| 0.9 * s + 0.1 * ratio));
-            }
-        }
-        self.last = Some((sim, wall));
-        self.smoothed
-    }
+/// `sim t = … s   real-time factor …   step … ms` (`-` for a figure not measured yet).
+fn header(sim_time: f64, rtf: Option<f64>, step_ms: Option<f64>) -> String {
+    let rtf = rtf.map_or_else(|| "    -".to_owned(), |r| format!("{r:5.2}"));
+    let step = step_ms.map_or_else(|| "     -".to_owned(), |t| format!("{t:6.3}"));
+    format!("sim t = {sim_time:7.3} s   real-time factor {rtf}   step {step} ms")
 }
 
 /// One robot's readings, formatted (numbers only: the units are in the labels).
@@ -189,11 +168,8 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_real_time_factor_is_sim_over_wall_time() {
-        let mut f = RealTimeFactor::default();
-        assert_eq!(f.update(0.0, 0.0), None);
-        assert_eq!(f.update(0.5, 1.0), Some(0.5));
-        let next = f.update(1.5, 2.0).unwrap();
-        assert!((next - (0.9 * 0.5 + 0.1 * 1.0)).abs() < 1e-12);
+    fn the_header_shows_the_diagnostics_or_a_dash() {
+        assert_eq!(header(1.5, Some(0.98), Some(0.125)), "sim t =   1.500 s   real-time factor  0.98   step  0.125 ms");
+        assert_eq!(header(0.0, None, None), "sim t =   0.000 s   real-time factor     -   step      - ms");
     }
 }

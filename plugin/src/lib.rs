@@ -75,6 +75,7 @@ mod collider;
 mod components;
 mod contacts;
 mod convert;
+mod diagnostics;
 #[cfg(feature = "render")]
 mod gizmos;
 mod ground;
@@ -102,6 +103,7 @@ pub use clock::LagrangeClock;
 pub use collider::Collider;
 pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, RobotLink, RobotRoot};
 pub use contacts::{RobotContact, RobotContacts, Touching};
+pub use diagnostics::LagrangeDiagnosticsPlugin;
 #[cfg(feature = "render")]
 pub use gizmos::LagrangeGizmos;
 pub use ground::Ground;
@@ -122,9 +124,10 @@ pub use world::{LagrangeWorld, WORLD_GRAVITY};
 pub mod prelude {
     pub use crate::{
         Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
-        JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangePlugin, LagrangeSettings,
-        LagrangeSystems, MotorCurrent, NoInterpolation, Robot, RobotAsset, RobotContacts, RobotDiverged, RobotJoint,
-        RobotJoints, RobotLink, RobotRoot, RobotSimulation, RobotSpawnFailed, RobotSpawned, StaticBody,
+        JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeDiagnosticsPlugin,
+        LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation, Robot, RobotAsset,
+        RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation, RobotSpawnFailed,
+        RobotSpawned, StaticBody,
     };
     /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or
     /// position / velocity target) under another name: Bevy's prelude has a `Command`

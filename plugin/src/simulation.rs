@@ -1,10 +1,12 @@
 //! The core simulator of one robot, as a component.
 
 use std::sync::Arc;
+use std::time::Duration;
 
 use bevy::asset::AssetId;
 use bevy::ecs::component::Component;
 use bevy::log::warn;
+use bevy::platform::time::Instant;
 use lagrange::contact::ContactImpulse;
 use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimState, Simulator, Workspace};
 use lagrange::{Data, Force, Model, Transform};
@@ -46,6 +48,8 @@ pub struct RobotSimulation {
     attached: Option<u64>,
     /// Whether the last step was taken in a world (with contacts).
     in_world: bool,
+    /// Wall time of the last fixed step's core steps.
+    step_time: Duration,
 }
 
 /// Why a robot stopped, and whether that has been reported.
@@ -83,6 +87,7 @@ impl RobotSimulation {
             detector,
             attached: None,
             in_world: false,
+            step_time: Duration::ZERO,
         };
         sim.update_kinematics();
         Ok(sim)
@@ -164,6 +169,20 @@ impl RobotSimulation {
         self.wrenches.clear();
     }
 
+    /// Wall time its last fixed step took (its core steps, contacts included; zero for a
+    /// stopped robot).
+    pub fn step_time(&self) -> Duration {
+        self.step_time
+    }
+
+    /// \[J\] its mechanical energy T + V now (kinetic and gravitational potential;
+    /// stops, contacts and motors store none).
+    pub fn mechanical_energy(&mut self) -> f64 {
+        let model = self.simulator.model();
+        lagrange::kinetic_energy(model, &mut self.data, &self.state.q, &self.state.qd)
+            + lagrange::potential_energy(model, &mut self.data, &self.state.q)
+    }
+
     /// Sets the command of velocity coordinate `k` (a one-degree-of-freedom joint's).
     pub(crate) fn set_command(&mut self, k: usize, command: Command) -> Result<(), SimError> {
         self.simulator.set_command(k, command)
@@ -200,12 +219,15 @@ impl RobotSimulation {
             return;
         }
         self.in_world = false;
+        let start = Instant::now();
         for _ in 0..substeps {
             let result = self.simulator.step_with(&mut self.state, workspace);
             if !self.record(result) {
+                self.step_time = start.elapsed();
                 return;
             }
         }
+        self.step_time = start.elapsed();
         self.end_step(Some(workspace));
     }
 
@@ -220,6 +242,7 @@ impl RobotSimulation {
             return false;
         }
         copy_state(&mut self.previous, &self.state);
+        self.step_time = Duration::ZERO;
         true
     }
 
@@ -248,6 +271,7 @@ impl RobotSimulation {
             return;
         }
         self.in_world = true;
+        let start = Instant::now();
         let result = match &mut self.detector {
             Some(detector) => {
                 world.place_free_shapes(detector);
@@ -255,6 +279,7 @@ impl RobotSimulation {
             }
             None => self.simulator.step(&mut self.state),
         };
+        self.step_time += start.elapsed();
         self.record(result);
     }
 

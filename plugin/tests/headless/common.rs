@@ -20,9 +20,15 @@ pub fn app(plugin: LagrangePlugin, dt: f64) -> App {
 
 /// [`app`] with the asset plugin on `folder`.
 pub fn app_on(folder: &std::path::Path, plugin: LagrangePlugin, dt: f64) -> App {
+    app_with(folder, plugin, dt)
+}
+
+/// [`app_on`] with any plugins after the asset plugin (the Lagrange plugin among them).
+pub fn app_with<M>(folder: &std::path::Path, plugins: impl bevy::app::Plugins<M>, dt: f64) -> App {
     let mut app = App::new();
     let file_path = folder.to_string_lossy().into_owned();
-    app.add_plugins((MinimalPlugins, AssetPlugin { file_path, ..default() }, TransformPlugin, plugin));
+    app.add_plugins((MinimalPlugins, AssetPlugin { file_path, ..default() }, TransformPlugin));
+    app.add_plugins(plugins);
     let timestep = Duration::from_secs_f64(dt);
     app.insert_resource(Time::<Fixed>::from_duration(timestep));
     app.insert_resource(TimeUpdateStrategy::ManualDuration(timestep));

@@ -4,6 +4,7 @@ mod assets;
 mod clock;
 mod commands;
 mod common;
+mod diagnostics;
 mod interpolation;
 mod joints;
 mod matches_core;
