@@ -13,6 +13,8 @@ use nalgebra::DVector;
 use crate::RobotLoadError;
 #[cfg(feature = "render")]
 use crate::mesh::{self, TriangleMesh};
+#[cfg(feature = "render")]
+use crate::sub_assets::VisualSubAssets;
 
 /// A robot ready to spawn: a [`Description`] (what [`lagrange_cad::load`] reads from any
 /// format, or [`Description::builtin`]) and, with the `render` feature, its visual
@@ -28,6 +30,11 @@ pub struct RobotAsset {
     /// meshes that could not be read (logged as warnings).
     #[cfg(feature = "render")]
     pub meshes: Vec<Vec<TriangleMesh>>,
+    /// For an asset the loader made in an app that renders, the handles of each
+    /// visual's mesh parts and materials as sub-assets of the robot file (same indices
+    /// as `meshes`); empty otherwise, and the meshes are made when the robot spawns.
+    #[cfg(feature = "render")]
+    pub sub_assets: Vec<Vec<VisualSubAssets>>,
 }
 
 /// A mesh file's bytes as a reader gave them, or why it could not read them.
@@ -83,6 +90,8 @@ impl RobotAsset {
             description,
             #[cfg(feature = "render")]
             meshes,
+            #[cfg(feature = "render")]
+            sub_assets: Vec::new(),
         }
     }
 

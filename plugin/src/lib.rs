@@ -83,6 +83,7 @@ mod guard;
 mod interpolation;
 mod joints;
 mod loader;
+mod loader_settings;
 #[cfg(feature = "render")]
 pub mod mesh;
 mod plugin;
@@ -92,6 +93,8 @@ mod simulation;
 mod skeleton;
 mod spawn;
 mod step;
+#[cfg(feature = "render")]
+mod sub_assets;
 #[cfg(feature = "render")]
 mod visuals;
 mod world;
@@ -113,10 +116,13 @@ pub use joints::{
     JointDrive, JointEffort, JointLimitReached, JointPosition, JointVelocity, MotorCurrent, RobotJoint, RobotJoints,
 };
 pub use loader::{RobotAssetLoader, RobotLoadError};
+pub use loader_settings::RobotLoaderSettings;
 pub use plugin::{LagrangePlugin, LagrangeSettings};
 pub use sets::LagrangeSystems;
 pub use simulation::RobotSimulation;
 pub use spawn::{RobotSpawnFailed, RobotSpawned};
+#[cfg(feature = "render")]
+pub use sub_assets::{VisualSubAssets, material_label, mesh_label};
 pub use world::{LagrangeWorld, WORLD_GRAVITY};
 
 /// What a user of the plugin needs, with the core's types that appear in its components
@@ -126,8 +132,8 @@ pub mod prelude {
         Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
         JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeDiagnosticsPlugin,
         LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation, Robot, RobotAsset,
-        RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation, RobotSpawnFailed,
-        RobotSpawned, StaticBody,
+        RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotLoaderSettings, RobotRoot,
+        RobotSimulation, RobotSpawnFailed, RobotSpawned, StaticBody,
     };
     /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or
     /// position / velocity target) under another name: Bevy's prelude has a `Command`

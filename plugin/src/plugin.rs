@@ -132,10 +132,9 @@ impl LagrangePlugin {
 
 impl Plugin for LagrangePlugin {
     fn build(&self, app: &mut App) {
-        let Some(assets) = app.get_added_plugins::<AssetPlugin>().first().map(|p| p.file_path.clone()) else {
+        if app.get_added_plugins::<AssetPlugin>().is_empty() {
             panic!("LagrangePlugin needs Bevy's AssetPlugin: add AssetPlugin (or DefaultPlugins) before it");
-        };
-        let root = FileAssetReader::get_base_path().join(assets);
+        }
         if let Some(ground) = self.ground {
             app.insert_resource(ground);
         }
@@ -163,7 +162,7 @@ impl Plugin for LagrangePlugin {
             .register_type::<LagrangeSettings>()
             .register_type::<LagrangeClock>();
         app.init_asset::<RobotAsset>()
-            .register_asset_loader(RobotAssetLoader { root })
+            .preregister_asset_loader::<RobotAssetLoader>(RobotAssetLoader::EXTENSIONS)
             .add_message::<RobotDiverged>()
             .add_message::<RobotSpawnFailed>()
             .add_message::<RobotSpawned>()
@@ -217,13 +216,18 @@ impl Plugin for LagrangePlugin {
     }
 
     fn finish(&self, app: &mut App) {
-        // The default: on in a rendering app with the fixed schedule (the renderer's
-        // assets exist only once every plugin is built).
+        // The renderer's assets exist only once every plugin is built: the loader makes
+        // sub-assets of them, and interpolation is on by default, only in an app that
+        // renders (with the fixed schedule).
+        #[cfg(feature = "render")]
+        let renders = app.world().contains_resource::<bevy::asset::Assets<bevy::mesh::Mesh>>()
+            && app.world().contains_resource::<bevy::asset::Assets<bevy::pbr::StandardMaterial>>();
+        #[cfg(not(feature = "render"))]
+        let renders = false;
+        let assets = app.get_added_plugins::<AssetPlugin>().first().map(|p| p.file_path.clone()).unwrap_or_default();
+        let root = FileAssetReader::get_base_path().join(assets);
+        app.register_asset_loader(RobotAssetLoader { root, sub_assets: renders });
         if self.interpolation.is_none() {
-            #[cfg(feature = "render")]
-            let renders = app.world().contains_resource::<bevy::asset::Assets<bevy::mesh::Mesh>>();
-            #[cfg(not(feature = "render"))]
-            let renders = false;
             let fixed = self.schedule == FixedUpdate.intern();
             app.insert_resource(Interpolation(renders && fixed));
         }

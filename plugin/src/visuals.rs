@@ -22,7 +22,7 @@ use crate::convert::{to_bevy, vec3};
 use crate::skeleton::{Piece, skeleton};
 
 /// sRGB colour of a visual without a material.
-const GREY: [f32; 4] = [0.7, 0.7, 0.72, 1.0];
+pub(crate) const GREY: [f32; 4] = [0.7, 0.7, 0.72, 1.0];
 /// sRGB colours of the skeleton of a robot without visuals.
 const ROD: [f32; 4] = [0.55, 0.62, 0.75, 1.0];
 const JOINT: [f32; 4] = [0.95, 0.55, 0.15, 1.0];
@@ -107,9 +107,7 @@ fn prepare(
         };
         let body = frame.body;
         let transform = to_bevy(&frame.x_body_frame.compose(&visual.origin));
-        let declared =
-            visual.material.as_deref().and_then(|m| asset.description.robot.material(m)).and_then(|m| m.color);
-        let declared = declared.map(|c| c.map(|x| x as f32));
+        let declared = declared_color(asset, visual);
         let mut shape = |mesh: Mesh, transform: Transform, color: [f32; 4]| Prepared {
             body,
             transform,
@@ -131,6 +129,13 @@ fn prepare(
                 out.push(shape(Sphere::new(*radius as f32).into(), transform, declared.unwrap_or(GREY)));
             }
             Geometry::Mesh { .. } => {
+                // Loaded by the asset loader: its parts are sub-assets of the robot file.
+                for part in asset.sub_assets.get(i).into_iter().flatten() {
+                    out.push(Prepared { body, transform, mesh: part.mesh.clone(), material: part.material.clone() });
+                }
+                if asset.sub_assets.get(i).is_some_and(|parts| !parts.is_empty()) {
+                    continue;
+                }
                 for part in asset.meshes.get(i).into_iter().flatten() {
                     let color = declared.or(part.color).unwrap_or(GREY);
                     out.push(shape(part.to_mesh(), transform, color));
@@ -167,6 +172,20 @@ fn prepare_piece(
     }
 }
 
+/// The colour `visual`'s material gives in `asset`'s description (sRGB), if any.
+pub(crate) fn declared_color(asset: &RobotAsset, visual: &lagrange_cad::LinkGeometry) -> Option<[f32; 4]> {
+    let material = visual.material.as_deref().and_then(|m| asset.description.robot.material(m))?;
+    material.color.map(|c| c.map(|x| x as f32))
+}
+
+/// The material of a visual of sRGB colour `rgba`.
+pub(crate) fn standard_material(rgba: [f32; 4]) -> StandardMaterial {
+    let [r, g, b, a] = rgba;
+    let mut material = StandardMaterial::from(Color::srgba(r, g, b, a));
+    material.perceptual_roughness = 0.6;
+    material
+}
+
 /// The material of sRGB colour `rgba`, made once.
 fn material(
     cache: &mut VisualCache,
@@ -174,14 +193,5 @@ fn material(
     rgba: [f32; 4],
 ) -> Handle<StandardMaterial> {
     let key = rgba.map(f32::to_bits);
-    cache
-        .materials
-        .entry(key)
-        .or_insert_with(|| {
-            let [r, g, b, a] = rgba;
-            let mut m = StandardMaterial::from(Color::srgba(r, g, b, a));
-            m.perceptual_roughness = 0.6;
-            materials.add(m)
-        })
-        .clone()
+    cache.materials.entry(key).or_insert_with(|| materials.add(standard_material(rgba))).clone()
 }

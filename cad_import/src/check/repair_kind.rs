@@ -1,9 +1,9 @@
 //! The repairs [`super::repair`] can apply, by name.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A kind of repair, named on the command line as `lagrange check --repair NAME`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum RepairKind {
     /// `mesh-inertia`: the tensor about the centre of mass replaced by the link's mesh's

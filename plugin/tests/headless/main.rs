@@ -7,6 +7,7 @@ mod common;
 mod diagnostics;
 mod interpolation;
 mod joints;
+mod loader;
 mod matches_core;
 mod nan_guard;
 mod reflect;
