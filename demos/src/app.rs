@@ -49,6 +49,7 @@ pub fn demo_app(setup: &DemoSetup, args: &HarnessArgs) -> App {
                 DrivePlugin,
                 BodyVisualsPlugin,
                 StagePlugin { ground_size: setup.ground_size },
+                bevy_lagrange::LagrangeDebugPlugin,
             ))
             .insert_resource(PanelText { title: setup.title.clone(), ..default() })
             .insert_resource(StartCamera(setup.camera))
@@ -64,8 +65,16 @@ pub const CONTACT_SUBSTEPS: u32 = 2;
 /// Adds the Lagrange plugin with a ground at y = 0 ([`CONTACT_SUBSTEPS`] per fixed
 /// step) and contact gizmos on: the demos whose robots touch the world.
 pub fn add_world(app: &mut App) {
-    app.add_plugins(bevy_lagrange::LagrangePlugin::new().with_ground(0.0).with_substeps(CONTACT_SUBSTEPS))
-        .insert_resource(bevy_lagrange::LagrangeGizmos { contacts: true, ..default() });
+    app.add_plugins(bevy_lagrange::LagrangePlugin::new().with_ground(0.0).with_substeps(CONTACT_SUBSTEPS));
+    show_gizmos(app, |gizmos| gizmos.contacts = true);
+}
+
+/// Switches on the Lagrange gizmos `change` asks for (only in a window: headless,
+/// there is no debug drawing).
+pub fn show_gizmos(app: &mut App, change: impl FnOnce(&mut bevy_lagrange::LagrangeGizmos)) {
+    if let Some(mut store) = app.world_mut().get_resource_mut::<GizmoConfigStore>() {
+        change(store.config_mut::<bevy_lagrange::LagrangeGizmos>().1);
+    }
 }
 
 /// The camera a demo starts with.

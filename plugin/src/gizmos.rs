@@ -1,19 +1,50 @@
-//! Debug drawing: link frames, centres of mass, joint axes, joint torques and contacts.
+//! Debug drawing as its own plugin and gizmo config group: link frames, centres of
+//! mass, joint axes, joint torques, contacts and loop closures.
 
+use bevy::app::{App, Plugin, PostUpdate};
 use bevy::color::Color;
-use bevy::ecs::resource::Resource;
-use bevy::ecs::system::{Query, Res};
+use bevy::ecs::schedule::IntoScheduleConfigs;
+use bevy::ecs::system::Query;
+use bevy::gizmos::config::GizmoConfigGroup;
 use bevy::gizmos::gizmos::Gizmos;
+use bevy::gizmos::{AppGizmoBuilder, GizmoPlugin};
 use bevy::math::{Isometry3d, Vec3};
+use bevy::reflect::Reflect;
+use bevy::transform::TransformSystems;
 use bevy::transform::components::GlobalTransform;
 
 use crate::convert::vec3;
 use crate::{Actuators, RobotContacts, RobotLink, RobotRoot, RobotSimulation};
 
-/// Which gizmos the plugin draws for every robot (all off by default). Needs Bevy's
-/// gizmo plugin (part of `DefaultPlugins`); drawn in `PostUpdate` after transform
-/// propagation.
-#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Draws [`LagrangeGizmos`] for every robot, in `PostUpdate` after transform
+/// propagation. Needs Bevy's `GizmoPlugin` (part of `DefaultPlugins`), added before it.
+///
+/// ```no_run
+/// # use bevy::prelude::*;
+/// # use bevy_lagrange::{LagrangeDebugPlugin, LagrangeGizmos, LagrangePlugin};
+/// App::new()
+///     .add_plugins((DefaultPlugins, LagrangePlugin::new(), LagrangeDebugPlugin))
+///     .insert_gizmo_config(LagrangeGizmos { frames: true, ..default() }, GizmoConfig::default());
+/// // At run time: `ResMut<GizmoConfigStore>`, `store.config_mut::<LagrangeGizmos>()`.
+/// ```
+#[derive(Clone, Copy, Debug, Default)]
+pub struct LagrangeDebugPlugin;
+
+impl Plugin for LagrangeDebugPlugin {
+    fn build(&self, app: &mut App) {
+        if !app.is_plugin_added::<GizmoPlugin>() {
+            panic!("LagrangeDebugPlugin needs Bevy's GizmoPlugin: add it (or DefaultPlugins) before it");
+        }
+        app.register_type::<LagrangeGizmos>()
+            .init_gizmo_group::<LagrangeGizmos>()
+            .add_systems(PostUpdate, (draw_robots, draw_contacts, draw_loops).after(TransformSystems::Propagate));
+    }
+}
+
+/// The gizmo config group of [`LagrangeDebugPlugin`]: which gizmos it draws for every
+/// robot (all off by default). Its `GizmoConfig` (in Bevy's `GizmoConfigStore`)
+/// switches them all off, sets the line width and the render layers.
+#[derive(GizmoConfigGroup, Reflect, Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct LagrangeGizmos {
     /// Each body's frame: x red, y green, z blue, 0.1 m long (model units, before the
     /// robot entity's scale).
@@ -57,13 +88,12 @@ const CONTACT_FORCE: f32 = 0.01;
 
 /// Draws each robot's contacts, in the model's frame shown by its root, when
 /// [`LagrangeGizmos::contacts`] is on.
-pub(crate) fn draw_contacts(
-    settings: Res<LagrangeGizmos>,
-    mut gizmos: Gizmos,
+fn draw_contacts(
+    mut gizmos: Gizmos<LagrangeGizmos>,
     roots: Query<(&RobotRoot, &GlobalTransform)>,
     robots: Query<&RobotContacts>,
 ) {
-    if !settings.contacts {
+    if !gizmos.config_ext.contacts {
         return;
     }
     let color = Color::srgb(0.1, 0.9, 0.95);
@@ -80,13 +110,12 @@ pub(crate) fn draw_contacts(
 
 /// Draws each robot's loop closures, in the model's frame shown by its root, when
 /// [`LagrangeGizmos::loops`] is on.
-pub(crate) fn draw_loops(
-    settings: Res<LagrangeGizmos>,
-    mut gizmos: Gizmos,
+fn draw_loops(
+    mut gizmos: Gizmos<LagrangeGizmos>,
     roots: Query<(&RobotRoot, &GlobalTransform)>,
     robots: Query<&RobotSimulation>,
 ) {
-    if !settings.loops {
+    if !gizmos.config_ext.loops {
         return;
     }
     let color = Color::srgb(0.95, 0.2, 0.85);
@@ -108,13 +137,14 @@ pub(crate) fn draw_loops(
     }
 }
 
-/// Draws what [`LagrangeGizmos`] asks for.
-pub(crate) fn draw_gizmos(
-    settings: Res<LagrangeGizmos>,
-    mut gizmos: Gizmos,
+/// Draws the link frames, centres of mass, joint axes and torques [`LagrangeGizmos`]
+/// asks for.
+fn draw_robots(
+    mut gizmos: Gizmos<LagrangeGizmos>,
     links: Query<(&RobotLink, &GlobalTransform)>,
     robots: Query<(&RobotSimulation, &Actuators)>,
 ) {
+    let settings = *gizmos.config_ext;
     if !(settings.frames || settings.centers_of_mass || settings.joint_axes || settings.torques) {
         return;
     }

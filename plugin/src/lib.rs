@@ -35,7 +35,7 @@
 //!
 //! | feature | default | what it adds |
 //! |---|---|---|
-//! | `render` | yes | meshes ([`mesh::TriangleMesh`], through `mesh-loader`), materials, primitives for visual-less robots, gizmos ([`LagrangeGizmos`]); pulls `bevy_pbr` and `bevy_gizmos` |
+//! | `render` | yes | meshes ([`mesh::TriangleMesh`], through `mesh-loader`), materials, primitives for visual-less robots, debug drawing ([`LagrangeDebugPlugin`], [`LagrangeGizmos`]); pulls `bevy_pbr` and `bevy_gizmos` |
 //!
 //! Without `render` (or when the app has no `Assets<Mesh>` / `Assets<StandardMaterial>`,
 //! as under `MinimalPlugins`) the plugin simulates and spawns link entities with
@@ -108,7 +108,7 @@ pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, R
 pub use contacts::{RobotContact, RobotContacts, Touching};
 pub use diagnostics::LagrangeDiagnosticsPlugin;
 #[cfg(feature = "render")]
-pub use gizmos::LagrangeGizmos;
+pub use gizmos::{LagrangeDebugPlugin, LagrangeGizmos};
 pub use ground::Ground;
 pub use guard::RobotDiverged;
 pub use interpolation::NoInterpolation;
@@ -140,4 +140,7 @@ pub mod prelude {
     /// trait, and two glob imports of one name would make every use ambiguous.
     pub use lagrange::simulate::Command as Drive;
     pub use lagrange::simulate::{Controller, Gains, Integrator};
+
+    #[cfg(feature = "render")]
+    pub use crate::{LagrangeDebugPlugin, LagrangeGizmos};
 }

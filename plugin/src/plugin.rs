@@ -200,19 +200,7 @@ impl Plugin for LagrangePlugin {
                 ),
             );
         #[cfg(feature = "render")]
-        {
-            use bevy::app::PostUpdate;
-            use bevy::ecs::schedule::common_conditions::resource_exists;
-            use bevy::gizmos::config::GizmoConfigStore;
-            use bevy::transform::TransformSystems;
-
-            app.init_resource::<crate::visuals::VisualCache>().init_resource::<crate::LagrangeGizmos>().add_systems(
-                PostUpdate,
-                (crate::gizmos::draw_gizmos, crate::gizmos::draw_contacts, crate::gizmos::draw_loops)
-                    .after(TransformSystems::Propagate)
-                    .run_if(resource_exists::<GizmoConfigStore>),
-            );
-        }
+        app.init_resource::<crate::visuals::VisualCache>();
     }
 
     fn finish(&self, app: &mut App) {

@@ -17,7 +17,7 @@ use lagrange::simulate::Command;
 use lagrange::{Data, forward_kinematics};
 use lagrange_cad::Description;
 use lagrange_cad::check::{RepairKind, RepairOptions, repair};
-use lagrange_demos::app::{DemoSetup, demo_app};
+use lagrange_demos::app::{DemoSetup, demo_app, show_gizmos};
 use lagrange_demos::args::HarnessArgs;
 use lagrange_demos::autopilot::{Autopilot, AutopilotPlugin};
 use lagrange_demos::camera::OrbitCamera;
@@ -172,9 +172,7 @@ fn main() -> AppExit {
     app.add_plugins((LagrangePlugin::new(), AutopilotPlugin));
     // A mechanism with closed loops shows where they close.
     let has_loops = !asset.model().loops().is_empty();
-    if let Some(mut gizmos) = app.world_mut().get_resource_mut::<LagrangeGizmos>() {
-        gizmos.loops |= has_loops;
-    }
+    show_gizmos(&mut app, |gizmos| gizmos.loops |= has_loops);
     let gravity = asset.model().gravity();
     let mut weightless = asset.clone();
     weightless.description.robot.model = asset.model().with_gravity(Vector3::zeros());
@@ -336,9 +334,10 @@ fn keys(
     keys: Res<ButtonInput<KeyCode>>,
     variants: Res<Variants>,
     mut switches: ResMut<Switches>,
-    mut gizmos: ResMut<LagrangeGizmos>,
+    mut store: ResMut<GizmoConfigStore>,
     mut robots: Query<(&mut Robot, &mut Transform, &JointState, &mut JointCommand, &mut Drivable)>,
 ) {
+    let gizmos = store.config_mut::<LagrangeGizmos>().1;
     gizmos.frames ^= keys.just_pressed(KeyCode::KeyF);
     gizmos.centers_of_mass ^= keys.just_pressed(KeyCode::KeyC);
     gizmos.joint_axes ^= keys.just_pressed(KeyCode::KeyA);
@@ -381,7 +380,8 @@ fn restore_after_switch(
 }
 
 /// The switches and keys on the panel.
-fn notes(switches: Res<Switches>, gizmos: Res<LagrangeGizmos>, geometry: Res<Geometry>, mut panel: ResMut<PanelText>) {
+fn notes(switches: Res<Switches>, store: Res<GizmoConfigStore>, geometry: Res<Geometry>, mut panel: ResMut<PanelText>) {
+    let gizmos = store.config::<LagrangeGizmos>().1;
     let on = |b: bool| if b { "on" } else { "off" };
     panel.notes = vec![
         format!("showing its {}", geometry.0),

@@ -4,6 +4,8 @@ mod assets;
 mod clock;
 mod commands;
 mod common;
+#[cfg(feature = "render")]
+mod debug;
 mod diagnostics;
 mod interpolation;
 mod joints;
