@@ -70,6 +70,7 @@
 
 mod asset;
 mod bodies;
+mod bounds;
 mod clock;
 mod collider;
 mod components;
@@ -102,6 +103,7 @@ mod writeback;
 
 pub use asset::RobotAsset;
 pub use bodies::{BodyMass, DynamicBody, StaticBody};
+pub use bounds::{PlaceOnFloor, robot_bounds};
 pub use clock::LagrangeClock;
 pub use collider::Collider;
 pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, RobotLink, RobotRoot};
@@ -140,6 +142,8 @@ pub mod prelude {
     /// trait, and two glob imports of one name would make every use ambiguous.
     pub use lagrange::simulate::Command as Drive;
     pub use lagrange::simulate::{Controller, Gains, Integrator};
+    /// A repair of `lagrange check`, for [`crate::RobotLoaderSettings::repairs`].
+    pub use lagrange_cad::check::RepairKind;
 
     #[cfg(feature = "render")]
     pub use crate::{LagrangeDebugPlugin, LagrangeGizmos};

@@ -22,8 +22,8 @@ use crate::writeback::{write_joint_states, write_link_transforms};
 use crate::{
     Actuators, BodyMass, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
     JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeSystems, LagrangeWorld,
-    MotorCurrent, NoInterpolation, Robot, RobotAsset, RobotAssetLoader, RobotContacts, RobotDiverged, RobotJoint,
-    RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed, RobotSpawned, StaticBody,
+    MotorCurrent, NoInterpolation, PlaceOnFloor, Robot, RobotAsset, RobotAssetLoader, RobotContacts, RobotDiverged,
+    RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed, RobotSpawned, StaticBody,
 };
 
 /// Simulates robots with Lagrange in a Bevy app.
@@ -159,6 +159,7 @@ impl Plugin for LagrangePlugin {
             .register_type::<Collider>()
             .register_type::<Ground>()
             .register_type::<NoInterpolation>()
+            .register_type::<PlaceOnFloor>()
             .register_type::<LagrangeSettings>()
             .register_type::<LagrangeClock>();
         app.init_asset::<RobotAsset>()

@@ -10,9 +10,10 @@ use bevy::ecs::entity::Entity;
 use bevy::ecs::hierarchy::ChildOf;
 use bevy::ecs::message::{Message, MessageReader, MessageWriter};
 use bevy::ecs::name::Name;
-use bevy::ecs::query::Without;
+use bevy::ecs::query::{Has, Without};
 use bevy::ecs::system::{Commands, Local, Query, Res, ResMut};
 use bevy::log::{error, info, warn};
+use bevy::math::Vec3;
 use bevy::transform::components::Transform;
 use lagrange::Model;
 use lagrange::simulate::SimState;
@@ -20,6 +21,7 @@ use lagrange_rapier::collision::MeshMode;
 use lagrange_rapier::contact::RobotDetector;
 use nalgebra::DVector;
 
+use crate::bounds::{PlaceOnFloor, robot_bounds};
 use crate::clock::CoreStep;
 use crate::convert::{to_bevy, up_rotation};
 use crate::interpolation::StepPoses;
@@ -27,8 +29,8 @@ use crate::joints::AtLimit;
 #[cfg(feature = "render")]
 use crate::visuals::{VisualAssets, VisualCache};
 use crate::{
-    Actuators, BuiltinRobot, JointCommand, JointEffort, JointPosition, JointState, JointVelocity, MotorCurrent, Robot,
-    RobotAsset, RobotContacts, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation,
+    Actuators, BuiltinRobot, Ground, JointCommand, JointEffort, JointPosition, JointState, JointVelocity, MotorCurrent,
+    Robot, RobotAsset, RobotContacts, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSimulation,
 };
 
 /// On a robot entity that cannot be spawned (unknown built-in, failed load, a step
@@ -122,7 +124,8 @@ pub(crate) fn resolve_builtins(
 /// when a renderer is present).
 pub(crate) fn spawn_robots(
     mut commands: Commands,
-    robots: Query<(Entity, &Robot, Option<&JointState>), Unspawned>,
+    robots: Query<(Entity, &Robot, Option<&JointState>, Has<PlaceOnFloor>), Unspawned>,
+    ground: Option<Res<Ground>>,
     assets: Res<Assets<RobotAsset>>,
     server: Res<AssetServer>,
     step: CoreStep,
@@ -131,7 +134,7 @@ pub(crate) fn spawn_robots(
     #[cfg(feature = "render")] mut visuals: VisualAssets,
 ) {
     let (dt, settings) = (step.dt(), &step.settings);
-    for (entity, Robot(handle), joints) in &robots {
+    for (entity, Robot(handle), joints, on_floor) in &robots {
         let Some(asset) = assets.get(handle) else {
             if let bevy::asset::LoadState::Failed(e) = server.load_state(handle) {
                 let message = format!("robot {entity}: its asset failed to load: {e}");
@@ -161,11 +164,12 @@ pub(crate) fn spawn_robots(
                 continue;
             }
         };
+        let lift = if on_floor { floor_lift(asset, &sim, ground.is_some()) } else { 0.0 };
         let root = commands
             .spawn((
                 ChildOf(entity),
                 RobotRoot { robot: entity },
-                Transform::from_rotation(up_rotation(&asset.model().gravity())),
+                Transform::from_rotation(up_rotation(&asset.model().gravity())).with_translation(lift * Vec3::Y),
                 Name::new(format!("{} root", asset.name())),
             ))
             .id();
@@ -223,6 +227,22 @@ fn spawn_joints(commands: &mut Commands, robot: Entity, sim: &RobotSimulation) -
             entity.id()
         })
         .collect()
+}
+
+/// \[m\] how far [`PlaceOnFloor`] raises the root of a robot about to spawn with `sim`:
+/// its lowest point at the initial pose to the robot entity's height; 0 for a floating
+/// base or a robot that lives in a world with a ground (`in_world`), whose simulated
+/// poses are the truth (warned).
+fn floor_lift(asset: &RobotAsset, sim: &RobotSimulation, in_world: bool) -> f32 {
+    if asset.model().has_floating_base() || in_world {
+        warn!(
+            "robot `{}`: PlaceOnFloor leaves a {} where it is",
+            asset.name(),
+            if in_world { "robot in a world with a ground" } else { "floating base" }
+        );
+        return 0.0;
+    }
+    robot_bounds(asset, &sim.state().q).map_or(0.0, |(lowest, _)| -lowest.y)
 }
 
 /// The contact detector of `asset`'s collision shapes (meshes as convex hulls), with

@@ -11,10 +11,11 @@
 use std::path::PathBuf;
 
 use bevy::prelude::*;
-use bevy_lagrange::{JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, RobotSimulation};
+use bevy_lagrange::{
+    JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, RobotSimulation, robot_bounds,
+};
 use clap::Parser;
 use lagrange::simulate::Command;
-use lagrange::{Data, forward_kinematics};
 use lagrange_cad::Description;
 use lagrange_cad::check::{RepairKind, RepairOptions, repair};
 use lagrange_demos::app::{DemoSetup, demo_app, show_gizmos};
@@ -150,8 +151,9 @@ fn main() -> AppExit {
         }
         asset.description.initial_q = DVector::from_column_slice(q);
     }
-    let lift = mounting_height(asset.model());
-    let (focus, radius) = framing(&asset);
+    let bounds = robot_bounds(&asset, &asset.description.initial_q);
+    let lift = mounting_height(asset.model(), bounds);
+    let (focus, radius) = framing(&asset, bounds);
     let focus = focus + Vec3::Y * lift;
     let setup = DemoSetup {
         title: format!(
@@ -249,13 +251,15 @@ fn fallback_geometry(asset: &mut RobotAsset) -> Shown {
     }
 }
 
-/// \[m\] how high the base stands: on the ground for a model whose gravity runs
-/// along its base's z axis (the URDF convention), else (a planar arm in a vertical
-/// plane) on a pedestal taller than the arm's reach, so that it can hang down.
-fn mounting_height(model: &lagrange::Model) -> f32 {
+/// \[m\] how high the base stands: for a model whose gravity runs along its base's z
+/// axis (the URDF convention), so that the robot's lowest point at its initial pose
+/// (`bounds`, [`robot_bounds`]) is on the ground (a humanoid whose URDF hangs from its
+/// pelvis stands on its feet); else (a planar arm in a vertical plane) on a pedestal
+/// taller than the arm's reach, so that it can hang down.
+fn mounting_height(model: &lagrange::Model, bounds: Option<(Vec3, Vec3)>) -> f32 {
     let g = model.gravity();
     if g.norm() == 0.0 || g.z.abs() >= 0.9 * g.norm() {
-        return 0.0;
+        return bounds.map_or(0.0, |(lowest, _)| -lowest.y);
     }
     (reach(model) + 0.1) as f32
 }
@@ -291,28 +295,15 @@ fn targets(q: &DVector<f64>) -> Vec<Command> {
     q.iter().map(|&q| Command::Position { q, qd: 0.0 }).collect()
 }
 
-/// Where the camera looks and from how far: the middle of the body origins at the
-/// initial pose (in Bevy's axes) and 2.2 times their spread or 1.6 times the
-/// robot's reach, at least 1.2 m.
-fn framing(asset: &RobotAsset) -> (Vec3, f32) {
-    let model = asset.model();
-    let mut data = Data::new(model);
-    if asset.description.initial_q.len() == model.nv() {
-        forward_kinematics(model, &mut data, &asset.description.initial_q);
-    }
-    let up = up_rotation(model.gravity());
-    let points: Vec<Vec3> = data
-        .x_world_body
-        .iter()
-        .map(|x| up * Vec3::new(x.translation.x as f32, x.translation.y as f32, x.translation.z as f32))
-        .collect();
-    let (lo, hi) =
-        points.iter().fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
-    if points.is_empty() || !lo.is_finite() || !hi.is_finite() {
+/// Where the camera looks and from how far: the middle of the robot's box at the
+/// initial pose (`bounds`, in Bevy's axes, before the lift) and 2.2 times its diagonal
+/// or 1.6 times the robot's reach, at least 0.25 m.
+fn framing(asset: &RobotAsset, bounds: Option<(Vec3, Vec3)>) -> (Vec3, f32) {
+    let Some((lo, hi)) = bounds else {
         return (Vec3::new(0.0, 0.5, 0.0), 2.5);
-    }
+    };
     let spread = (hi - lo).length();
-    ((lo + hi) / 2.0, (2.2 * spread).max(1.6 * reach(model) as f32).max(0.25))
+    ((lo + hi) / 2.0, (2.2 * spread).max(1.6 * reach(asset.model()) as f32).max(0.25))
 }
 
 /// The plugin's turn of a model into Bevy's axes: the model's up (against

@@ -12,5 +12,6 @@ mod joints;
 mod loader;
 mod matches_core;
 mod nan_guard;
+mod placement;
 mod reflect;
 mod world;
