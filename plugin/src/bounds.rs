@@ -21,7 +21,7 @@ use crate::convert::{up_rotation, vec3};
 /// simulated pose is the truth, and contact with a ground would disagree with a
 /// shifted picture).
 #[derive(Component, Reflect, Clone, Copy, Debug, Default, PartialEq)]
-#[reflect(Component, Default, Debug, PartialEq)]
+#[reflect(Component, Debug, PartialEq, Clone)]
 pub struct PlaceOnFloor;
 
 /// The smallest axis-aligned box \[m\] (lowest and highest corner) holding `asset`'s

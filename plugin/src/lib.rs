@@ -133,8 +133,8 @@ pub mod prelude {
     pub use crate::{
         Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
         JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeDiagnosticsPlugin,
-        LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation, Robot, RobotAsset,
-        RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotLoaderSettings, RobotRoot,
+        LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation, PlaceOnFloor, Robot,
+        RobotAsset, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotLoaderSettings, RobotRoot,
         RobotSimulation, RobotSpawnFailed, RobotSpawned, StaticBody,
     };
     /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or

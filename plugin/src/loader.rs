@@ -27,7 +27,7 @@ use crate::{RobotAsset, RobotLoaderSettings};
 /// asset folder, with the importer's path rules; the visual mesh files it resolved are
 /// then read through the asset reader of the robot's asset source, so they reload with
 /// the robot. In an app that renders (Bevy's `Assets<Mesh>` and
-/// `Assets<StandardMaterial>` exist when the plugin is finished), each part of a mesh
+/// `Assets<StandardMaterial>` exist when the plugin is finished, as `App::run` does), each part of a mesh
 /// file becomes a labelled sub-asset of the robot: `ROBOT#visual3/mesh0` (a
 /// [`bevy::mesh::Mesh`]) and `ROBOT#visual3/material0` (a `StandardMaterial`), for
 /// the description's fourth visual; a reload keeps those handles and replaces what
@@ -37,8 +37,8 @@ pub struct RobotAssetLoader {
     /// The default asset source's folder on disk.
     pub(crate) root: PathBuf,
     /// Whether mesh parts become `Mesh` and `StandardMaterial` sub-assets (the app
-    /// has those asset types).
-    pub(crate) sub_assets: bool,
+    /// has those asset types), set when the plugin is finished; unset: no sub-assets.
+    pub(crate) sub_assets: std::sync::Arc<std::sync::OnceLock<bool>>,
 }
 
 /// Why a robot file could not be loaded.
@@ -133,7 +133,7 @@ impl AssetLoader for RobotAssetLoader {
         #[cfg_attr(not(feature = "render"), allow(unused_mut))]
         let mut asset = RobotAsset::with_mesh_bytes(description, bytes);
         #[cfg(feature = "render")]
-        if self.sub_assets {
+        if self.sub_assets.get() == Some(&true) {
             crate::sub_assets::add_visual_sub_assets(&mut asset, load_context);
         }
         Ok(asset)

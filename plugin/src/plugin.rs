@@ -1,5 +1,7 @@
 //! The plugin: assets, components, system sets and their systems.
 
+use std::sync::{Arc, OnceLock};
+
 use bevy::app::{App, FixedUpdate, Plugin, PreUpdate, RunFixedMainLoop, RunFixedMainLoopSystems};
 use bevy::asset::io::file::FileAssetReader;
 use bevy::asset::{AssetApp, AssetPlugin};
@@ -57,6 +59,11 @@ pub struct LagrangePlugin {
     ground: Option<Ground>,
     interpolation: Option<bool>,
 }
+
+/// Whether the loader makes mesh sub-assets, known once the plugin is finished (an app
+/// updated by hand without `App::finish` loads without them).
+#[derive(Resource)]
+struct SubAssets(Arc<OnceLock<bool>>);
 
 /// The simulation settings of every robot, from [`LagrangePlugin`]; change them at run
 /// time (each robot's simulator is rebuilt, commands, controller and wrenches kept).
@@ -132,9 +139,11 @@ impl LagrangePlugin {
 
 impl Plugin for LagrangePlugin {
     fn build(&self, app: &mut App) {
-        if app.get_added_plugins::<AssetPlugin>().is_empty() {
+        let Some(assets) = app.get_added_plugins::<AssetPlugin>().first().map(|p| p.file_path.clone()) else {
             panic!("LagrangePlugin needs Bevy's AssetPlugin: add AssetPlugin (or DefaultPlugins) before it");
-        }
+        };
+        let root = FileAssetReader::get_base_path().join(assets);
+        let sub_assets = Arc::new(OnceLock::new());
         if let Some(ground) = self.ground {
             app.insert_resource(ground);
         }
@@ -163,7 +172,8 @@ impl Plugin for LagrangePlugin {
             .register_type::<LagrangeSettings>()
             .register_type::<LagrangeClock>();
         app.init_asset::<RobotAsset>()
-            .preregister_asset_loader::<RobotAssetLoader>(RobotAssetLoader::EXTENSIONS)
+            .register_asset_loader(RobotAssetLoader { root, sub_assets: sub_assets.clone() })
+            .insert_resource(SubAssets(sub_assets))
             .add_message::<RobotDiverged>()
             .add_message::<RobotSpawnFailed>()
             .add_message::<RobotSpawned>()
@@ -213,9 +223,7 @@ impl Plugin for LagrangePlugin {
             && app.world().contains_resource::<bevy::asset::Assets<bevy::pbr::StandardMaterial>>();
         #[cfg(not(feature = "render"))]
         let renders = false;
-        let assets = app.get_added_plugins::<AssetPlugin>().first().map(|p| p.file_path.clone()).unwrap_or_default();
-        let root = FileAssetReader::get_base_path().join(assets);
-        app.register_asset_loader(RobotAssetLoader { root, sub_assets: renders });
+        let _ = app.world().resource::<SubAssets>().0.set(renders);
         if self.interpolation.is_none() {
             let fixed = self.schedule == FixedUpdate.intern();
             app.insert_resource(Interpolation(renders && fixed));

@@ -37,6 +37,6 @@ fn the_headless_example_runs() {
 #[test]
 fn the_loader_settings_example_falls_under_the_moons_gravity() {
     let stdout = run("loader_settings");
-    assert!(stdout.contains("solo12: nq 19, nv 18, gravity [0.0, 0.0, -1.62]"), "{stdout}");
+    assert!(stdout.contains("solo: nq 19, nv 18, gravity [0.0, 0.0, -1.62]"), "{stdout}");
     assert!(stdout.contains("after 0.500 s the base is at z = -0.2025 m (fell 0.2025 m)"), "{stdout}");
 }

@@ -48,6 +48,8 @@ fn public_components_and_resources_are_registered_for_reflection() {
         TypeId::of::<StaticBody>(),
         TypeId::of::<DynamicBody>(),
         TypeId::of::<Collider>(),
+        TypeId::of::<NoInterpolation>(),
+        TypeId::of::<PlaceOnFloor>(),
     ];
     for id in components {
         let registration = registry.get(id).unwrap_or_else(|| panic!("{id:?} is not registered"));
