@@ -38,6 +38,7 @@ pub struct RobotAssetLoader {
     pub(crate) root: PathBuf,
     /// Whether mesh parts become `Mesh` and `StandardMaterial` sub-assets (the app
     /// has those asset types), set when the plugin is finished; unset: no sub-assets.
+    #[cfg_attr(not(feature = "render"), allow(dead_code))]
     pub(crate) sub_assets: std::sync::Arc<std::sync::OnceLock<bool>>,
 }
 

@@ -89,6 +89,9 @@ type AnyRobot = (
     Option<&'static RobotJoints>,
 );
 
+/// A robot to spawn: its handle, a state given at spawn, whether to place it on the floor.
+type ToSpawn = (Entity, &'static Robot, Option<&'static JointState>, Has<PlaceOnFloor>);
+
 /// Robots not spawned yet.
 type Unspawned = (Without<RobotSimulation>, Without<SpawnFailed>);
 
@@ -124,10 +127,8 @@ pub(crate) fn resolve_builtins(
 /// when a renderer is present).
 pub(crate) fn spawn_robots(
     mut commands: Commands,
-    robots: Query<(Entity, &Robot, Option<&JointState>, Has<PlaceOnFloor>), Unspawned>,
-    ground: Option<Res<Ground>>,
-    assets: Res<Assets<RobotAsset>>,
-    server: Res<AssetServer>,
+    robots: Query<ToSpawn, Unspawned>,
+    (assets, server, ground): (Res<Assets<RobotAsset>>, Res<AssetServer>, Option<Res<Ground>>),
     step: CoreStep,
     (mut failed, mut spawned): (MessageWriter<RobotSpawnFailed>, MessageWriter<RobotSpawned>),
     mut shared: Local<HashMap<AssetId<RobotAsset>, Arc<Model>>>,

@@ -9,7 +9,9 @@ use bevy::prelude::*;
 use bevy_lagrange::{LagrangePlugin, RobotAsset, RobotLoaderSettings};
 use lagrange_cad::check::RepairKind;
 
-use crate::common::{app, app_on, app_with};
+#[cfg(feature = "render")]
+use crate::common::app_with;
+use crate::common::{app, app_on};
 
 /// A fresh folder under the system's temporary folder, removed when dropped.
 struct TempFolder(PathBuf);
