@@ -54,18 +54,15 @@ pub struct RobotLoaderSettings {
 }
 
 impl RobotLoaderSettings {
-    /// The importer's options: the package paths under `assets` (the asset folder),
-    /// the xacro arguments and the gravity.
+    /// The importer's options: the package paths under `assets` (the asset folder) and
+    /// the xacro arguments (the gravity is replaced after import, for every format, by
+    /// [`RobotLoaderSettings::apply`]).
     pub(crate) fn urdf_options(&self, assets: &Path) -> UrdfOptions {
-        let mut options = UrdfOptions {
+        UrdfOptions {
             package_paths: self.package_paths.iter().map(|p| assets.join(p)).collect(),
             xacro_args: self.xacro_args.clone(),
             ..UrdfOptions::default()
-        };
-        if let Some(g) = self.gravity {
-            options.gravity = Vector3::from(g);
         }
-        options
     }
 
     /// `description` (read from `path`) with the repairs, the gravity and the floating
@@ -81,8 +78,8 @@ impl RobotLoaderSettings {
             description.robot = robot;
         }
         if let Some(g) = self.gravity {
-            // Simscape files are not read with the importer's gravity (they state their
-            // own): the setting replaces whatever the file gave.
+            // Replaced here rather than through the importer's option, which Simscape
+            // files do not read (they state their own).
             description.robot.model = description.robot.model.with_gravity(Vector3::from(g));
             description.robot.gravity_source = GravitySource::Override { by: "RobotLoaderSettings::gravity".into() };
         }
