@@ -111,6 +111,16 @@ impl RobotAsset {
     }
 }
 
+/// The body that carries `shape` and the shape's placement in that body's frame, or
+/// `None` when the model has no link of its name.
+pub(crate) fn placement_in_body(
+    model: &Model,
+    shape: &lagrange_cad::LinkGeometry,
+) -> Option<(usize, lagrange::Transform)> {
+    let frame = &model.frames()[model.frame_id(&shape.link)?];
+    Some((frame.body, frame.x_body_frame.compose(&shape.origin)))
+}
+
 /// The visual meshes `description` resolved, which a reader reads (none without the
 /// `render` feature: nothing would show them).
 pub(crate) fn visual_meshes(description: &Description) -> impl Iterator<Item = MeshReference<'_>> {

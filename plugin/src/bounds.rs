@@ -10,6 +10,7 @@ use lagrange_cad::Geometry;
 use nalgebra::{DVector, Vector3};
 
 use crate::RobotAsset;
+use crate::asset::placement_in_body;
 use crate::convert::{up_rotation, vec3};
 
 /// On a robot entity (yours to add): when it spawns, its [`crate::RobotRoot`] is raised
@@ -39,8 +40,8 @@ pub fn robot_bounds(asset: &RobotAsset, q: &DVector<f64>) -> Option<(Vec3, Vec3)
     forward_kinematics(model, &mut data, q);
     let mut points: Vec<Vector3<f64>> = data.x_world_body.iter().map(|x| x.translation).collect();
     for (i, visual) in asset.description.robot.visuals.iter().enumerate() {
-        let Some(frame) = model.frame_id(&visual.link).map(|f| &model.frames()[f]) else { continue };
-        let x_world_visual = data.x_world_body[frame.body].compose(&frame.x_body_frame).compose(&visual.origin);
+        let Some((body, x_body_visual)) = placement_in_body(model, visual) else { continue };
+        let x_world_visual = data.x_world_body[body].compose(&x_body_visual);
         let corners = |half: Vector3<f64>, points: &mut Vec<Vector3<f64>>| {
             for k in 0..8 {
                 let sign = |bit: usize| if k & bit == 0 { -1.0 } else { 1.0 };

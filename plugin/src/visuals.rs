@@ -18,6 +18,7 @@ use bevy::transform::components::Transform;
 use lagrange_cad::Geometry;
 
 use crate::RobotAsset;
+use crate::asset::placement_in_body;
 use crate::convert::{to_bevy, vec3};
 use crate::skeleton::{Piece, skeleton};
 
@@ -101,12 +102,11 @@ fn prepare(
     }
     let mut out = Vec::new();
     for (i, visual) in asset.description.robot.visuals.iter().enumerate() {
-        let Some(frame) = asset.model().frame_id(&visual.link).map(|f| &asset.model().frames()[f]) else {
+        let Some((body, x_body_visual)) = placement_in_body(asset.model(), visual) else {
             warn!("robot `{}`: no link `{}` for a visual; left out", asset.name(), visual.link);
             continue;
         };
-        let body = frame.body;
-        let transform = to_bevy(&frame.x_body_frame.compose(&visual.origin));
+        let transform = to_bevy(&x_body_visual);
         let declared = declared_color(asset, visual);
         let mut shape = |mesh: Mesh, transform: Transform, color: [f32; 4]| Prepared {
             body,
