@@ -55,7 +55,9 @@ render() {
     [ -s "$first" ] || { fail "$name: no $first"; return; }
     [ -s "$last" ] || { fail "$name: no $last"; return; }
     if "$bin/examples/png_check" "$first" "$last"; then
-        pass "$name: ok in $(( $(date +%s) - t0 )) s"
+        # The run's wall time per frame (the harness prints it; links interpolated
+        # between fixed steps, the plugin's default in a window).
+        pass "$name: ok in $(( $(date +%s) - t0 )) s; $(grep -m1 '^frames:' "$out/$name.log" || echo 'no frame time printed')"
     else
         fail "$name: the screenshots do not show a moving robot"
     fi
@@ -74,6 +76,9 @@ render push push
 render ragdoll ragdoll
 render urdf_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0
 render robot_toml_rr_arm urdf_viewer assets/rr_arm.robot.toml --wave
+# A drag in progress: the free UR5's forearm pulled up and aside by the mouse's spring
+# (the orange line), as if the user held it there.
+render drag_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --free --drag forearm_link:0.6,1.3,0.4
 # CAD exports kept in the repository, their loops closed and shown: a Simscape 2G
 # parallel wrist (two loop closures) and the Simscape 1G iCub legs (a knee closure;
 # left-leg inertias repaired from their right twins), free under their tool's gravity;
@@ -127,6 +132,7 @@ if $docs; then
     "$bin/gallery" --frames 150 --screenshot docs/gallery.png > /dev/null 2>&1 || fail "docs/gallery.png"
     "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0 --frames 90 --screenshot docs/urdf_viewer_ur5.png > /dev/null 2>&1 || fail "docs/urdf_viewer_ur5.png"
     "$bin/rapier_side_by_side" --frames 150 --screenshot docs/rapier_side_by_side.png > /dev/null 2>&1 || fail "docs/rapier_side_by_side.png"
+    "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --free --drag forearm_link:0.6,1.3,0.4 --frames 90 --screenshot docs/urdf_viewer_drag.png > /dev/null 2>&1 || fail "docs/urdf_viewer_drag.png"
     "$bin/urdf_viewer" assets/fourbar/fourbar.xml --free --frames 60 --screenshot docs/urdf_viewer_fourbar.png > /dev/null 2>&1 || fail "docs/urdf_viewer_fourbar.png"
     "$bin/urdf_viewer" assets/cad_samples/sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml --free --frames 60 --screenshot docs/urdf_viewer_icub_wrist.png > /dev/null 2>&1 || fail "docs/urdf_viewer_icub_wrist.png"
     for demo in quadruped push ragdoll; do

@@ -50,6 +50,8 @@ pub fn demo_app(setup: &DemoSetup, args: &HarnessArgs) -> App {
                 BodyVisualsPlugin,
                 StagePlugin { ground_size: setup.ground_size },
                 bevy_lagrange::LagrangeDebugPlugin,
+                MeshPickingPlugin,
+                bevy_lagrange::LagrangeDragPlugin::default(),
             ))
             .insert_resource(PanelText { title: setup.title.clone(), ..default() })
             .insert_resource(StartCamera(setup.camera))

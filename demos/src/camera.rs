@@ -1,5 +1,6 @@
-//! The orbit camera: left drag turns around the focus point, right (or middle)
-//! drag pans it, the wheel zooms; `Home` goes back to the start view.
+//! The orbit camera: left drag turns around the focus point (unless it started on a
+//! robot's link, which it then drags: `bevy_lagrange::LagrangeDragPlugin`), right (or
+//! middle) drag pans it, the wheel zooms; `Home` goes back to the start view.
 
 use bevy::input::mouse::{AccumulatedMouseMotion, AccumulatedMouseScroll, MouseScrollUnit};
 use bevy::prelude::*;
@@ -67,7 +68,9 @@ fn orbit(
     keys: Option<Res<ButtonInput<KeyCode>>>,
     motion: Option<Res<AccumulatedMouseMotion>>,
     scroll: Option<Res<AccumulatedMouseScroll>>,
+    grab: Option<Res<bevy_lagrange::LinkGrab>>,
 ) {
+    let dragging_a_link = grab.is_some_and(|g| g.robot().is_some());
     let delta = motion.map_or(Vec2::ZERO, |m| m.delta);
     let lines = scroll.map_or(0.0, |s| match s.unit {
         MouseScrollUnit::Line => s.delta.y,
@@ -81,7 +84,7 @@ fn orbit(
             *camera =
                 OrbitCamera { focus: view.focus, radius: view.radius, yaw: view.yaw, pitch: view.pitch, home: view };
         }
-        if pressed(MouseButton::Left) {
+        if pressed(MouseButton::Left) && !dragging_a_link {
             camera.yaw -= delta.x * TURN_PER_PIXEL;
             camera.pitch = (camera.pitch + delta.y * TURN_PER_PIXEL).clamp(-1.5, 1.5);
         }

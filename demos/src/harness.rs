@@ -10,7 +10,7 @@
 //! simulated time: N/60 s after that first frame's steps.
 
 use std::path::{Path, PathBuf};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use bevy::prelude::*;
 use bevy::render::render_resource::PipelineCache;
@@ -49,6 +49,8 @@ struct Script {
     early_screenshot: Option<(u32, PathBuf)>,
     /// `None` once the scene is ready; else (frames waited, frames ready in a row).
     warm_up: Option<(u32, u32)>,
+    /// Wall time when the N frames started.
+    started: Option<Instant>,
 }
 
 /// Whether the renderer has no pipeline left to compile (written from the render
@@ -66,6 +68,7 @@ impl Plugin for HarnessPlugin {
                 screenshot: self.args.screenshot.clone(),
                 early_screenshot: self.args.early_screenshot.clone(),
                 warm_up: Some((0, 0)),
+                started: None,
             })
             .add_systems(Last, advance_script);
         if let Some(render_app) = app.get_sub_app_mut(RenderApp) {
@@ -112,6 +115,7 @@ fn advance_script(
             }
             time.unpause();
             script.warm_up = None;
+            script.started = Some(Instant::now());
         } else {
             script.warm_up = Some((waited + 1, ready));
         }
@@ -127,6 +131,10 @@ fn advance_script(
     if script.done != script.frames.max(1) {
         return;
     }
+    if let Some(started) = script.started {
+        let seconds = started.elapsed().as_secs_f64();
+        println!("{}", frame_time_line(script.done, seconds));
+    }
     match script.screenshot.clone() {
         Some(path) => {
             commands.spawn(Screenshot::primary_window()).observe(save(path, true));
@@ -138,6 +146,15 @@ fn advance_script(
             exit.write(AppExit::Success);
         }
     }
+}
+
+/// The wall time of a scripted run's N frames: `frames: N in S s of wall time, M ms per
+/// frame` (the render check reports the gallery's).
+pub fn frame_time_line(frames: u32, seconds: f64) -> String {
+    format!(
+        "frames: {frames} in {seconds:.2} s of wall time, {:.1} ms per frame",
+        1e3 * seconds / f64::from(frames.max(1))
+    )
 }
 
 /// One robot's state after a headless run: `name t=… q=[…] qd=[…]`.

@@ -112,7 +112,7 @@ fn update_panel(
     }
     lines.push(String::new());
     lines.extend(text.keys.iter().cloned());
-    lines.push("mouse: left drag turn, right drag pan, wheel zoom; Home: reset view".to_owned());
+    lines.push("mouse: left drag turn (on a link: pull it), right drag pan, wheel zoom; Home: reset view".to_owned());
     let joined = lines.join("\n");
     if panel.0 != joined {
         panel.0 = joined;

@@ -1,5 +1,5 @@
 //! Debug drawing as its own plugin and gizmo config group: link frames, centres of
-//! mass, joint axes, joint torques, contacts and loop closures.
+//! mass, joint axes, joint torques, contacts, loop closures and drag springs.
 
 use bevy::app::{App, Plugin, PostUpdate};
 use bevy::color::Color;
@@ -14,7 +14,7 @@ use bevy::transform::TransformSystems;
 use bevy::transform::components::GlobalTransform;
 
 use crate::convert::vec3;
-use crate::{Actuators, RobotContacts, RobotLink, RobotRoot, RobotSimulation};
+use crate::{Actuators, LinkDrag, RobotContacts, RobotLink, RobotRoot, RobotSimulation};
 
 /// Draws [`LagrangeGizmos`] for every robot, in `PostUpdate` after transform
 /// propagation. Needs Bevy's `GizmoPlugin` (part of `DefaultPlugins`), added before it.
@@ -35,16 +35,17 @@ impl Plugin for LagrangeDebugPlugin {
         if !app.is_plugin_added::<GizmoPlugin>() {
             panic!("LagrangeDebugPlugin needs Bevy's GizmoPlugin: add it (or DefaultPlugins) before it");
         }
-        app.register_type::<LagrangeGizmos>()
-            .init_gizmo_group::<LagrangeGizmos>()
-            .add_systems(PostUpdate, (draw_robots, draw_contacts, draw_loops).after(TransformSystems::Propagate));
+        app.register_type::<LagrangeGizmos>().init_gizmo_group::<LagrangeGizmos>().add_systems(
+            PostUpdate,
+            (draw_robots, draw_contacts, draw_loops, draw_drags).after(TransformSystems::Propagate),
+        );
     }
 }
 
 /// The gizmo config group of [`LagrangeDebugPlugin`]: which gizmos it draws for every
-/// robot (all off by default). Its `GizmoConfig` (in Bevy's `GizmoConfigStore`)
-/// switches them all off, sets the line width and the render layers.
-#[derive(GizmoConfigGroup, Reflect, Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// robot (all off by default but the drag springs). Its `GizmoConfig` (in Bevy's
+/// `GizmoConfigStore`) switches them all off, sets the line width and the render layers.
+#[derive(GizmoConfigGroup, Reflect, Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LagrangeGizmos {
     /// Each body's frame: x red, y green, z blue, 0.1 m long (model units, before the
     /// robot entity's scale).
@@ -64,6 +65,23 @@ pub struct LagrangeGizmos {
     /// (frame B's origin), its axis as a magenta line 8 cm long through frame A, and a
     /// red line from A to B when they are apart.
     pub loops: bool,
+    /// Each [`LinkDrag`] spring (a link dragged with the mouse): an orange line from
+    /// the grabbed point to the target and a 1 cm ball at the target. On by default.
+    pub drags: bool,
+}
+
+impl Default for LagrangeGizmos {
+    fn default() -> Self {
+        Self {
+            frames: false,
+            centers_of_mass: false,
+            joint_axes: false,
+            torques: false,
+            contacts: false,
+            loops: false,
+            drags: true,
+        }
+    }
 }
 
 /// \[m\] length of a frame's axes.
@@ -80,6 +98,9 @@ const CLOSURE: f32 = 0.015;
 /// \[m\] half length of a loop closure's axis (linkages are often small: a wrist's
 /// closures are centimetres apart).
 const CLOSURE_AXIS: f32 = 0.04;
+
+/// \[m\] radius of a drag target's ball.
+const DRAG_TARGET: f32 = 0.01;
 
 /// \[m\] radius of a contact ball.
 const CONTACT: f32 = 0.01;
@@ -133,6 +154,26 @@ fn draw_loops(
             if p_a.distance(p_b) > 1e-4 {
                 gizmos.line(p_a, p_b, Color::srgb(1.0, 0.1, 0.1));
             }
+        }
+    }
+}
+
+/// Draws each [`LinkDrag`] spring, from the grabbed point on its link to its target,
+/// when [`LagrangeGizmos::drags`] is on.
+fn draw_drags(
+    mut gizmos: Gizmos<LagrangeGizmos>,
+    links: Query<(&RobotLink, &GlobalTransform)>,
+    drags: Query<&LinkDrag>,
+) {
+    if !gizmos.config_ext.drags || drags.is_empty() {
+        return;
+    }
+    let color = Color::srgb(1.0, 0.55, 0.0);
+    for (link, global) in &links {
+        let Ok(drag) = drags.get(link.robot) else { continue };
+        if drag.body == link.body {
+            gizmos.line(global.transform_point(drag.point_in_body.as_vec3()), drag.target, color);
+            gizmos.sphere(Isometry3d::from_translation(drag.target), DRAG_TARGET, color);
         }
     }
 }

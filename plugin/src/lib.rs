@@ -36,6 +36,7 @@
 //! | feature | default | what it adds |
 //! |---|---|---|
 //! | `render` | yes | meshes ([`mesh::TriangleMesh`], through `mesh-loader`), materials, primitives for visual-less robots, debug drawing ([`LagrangeDebugPlugin`], [`LagrangeGizmos`]); pulls `bevy_pbr` and `bevy_gizmos` |
+//! | `picking` | yes | dragging a link with the mouse ([`LagrangeDragPlugin`], a [`LinkDrag`] spring); pulls `bevy_picking` with its mesh backend; implies `render` |
 //!
 //! Without `render` (or when the app has no `Assets<Mesh>` / `Assets<StandardMaterial>`,
 //! as under `MinimalPlugins`) the plugin simulates and spawns link entities with
@@ -77,6 +78,7 @@ mod components;
 mod contacts;
 mod convert;
 mod diagnostics;
+mod drag;
 #[cfg(feature = "render")]
 mod gizmos;
 mod ground;
@@ -87,6 +89,8 @@ mod loader;
 mod loader_settings;
 #[cfg(feature = "render")]
 pub mod mesh;
+#[cfg(feature = "picking")]
+mod picking;
 mod plugin;
 mod sets;
 mod simulation;
@@ -109,6 +113,7 @@ pub use collider::Collider;
 pub use components::{Actuators, BuiltinRobot, JointCommand, JointState, Robot, RobotLink, RobotRoot};
 pub use contacts::{RobotContact, RobotContacts, Touching};
 pub use diagnostics::LagrangeDiagnosticsPlugin;
+pub use drag::{DragPull, LinkDrag};
 #[cfg(feature = "render")]
 pub use gizmos::{LagrangeDebugPlugin, LagrangeGizmos};
 pub use ground::Ground;
@@ -119,6 +124,8 @@ pub use joints::{
 };
 pub use loader::{RobotAssetLoader, RobotLoadError};
 pub use loader_settings::RobotLoaderSettings;
+#[cfg(feature = "picking")]
+pub use picking::{LagrangeDragPlugin, LinkGrab};
 pub use plugin::{LagrangePlugin, LagrangeSettings};
 pub use sets::LagrangeSystems;
 pub use simulation::RobotSimulation;
@@ -133,9 +140,9 @@ pub mod prelude {
     pub use crate::{
         Actuators, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
         JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeDiagnosticsPlugin,
-        LagrangePlugin, LagrangeSettings, LagrangeSystems, MotorCurrent, NoInterpolation, PlaceOnFloor, Robot,
-        RobotAsset, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotLoaderSettings, RobotRoot,
-        RobotSimulation, RobotSpawnFailed, RobotSpawned, StaticBody,
+        LagrangePlugin, LagrangeSettings, LagrangeSystems, LinkDrag, MotorCurrent, NoInterpolation, PlaceOnFloor,
+        Robot, RobotAsset, RobotContacts, RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotLoaderSettings,
+        RobotRoot, RobotSimulation, RobotSpawnFailed, RobotSpawned, StaticBody,
     };
     /// The core's [`lagrange::simulate::Command`] (a torque, current, voltage or
     /// position / velocity target) under another name: Bevy's prelude has a `Command`
@@ -147,4 +154,6 @@ pub mod prelude {
 
     #[cfg(feature = "render")]
     pub use crate::{LagrangeDebugPlugin, LagrangeGizmos};
+    #[cfg(feature = "picking")]
+    pub use crate::{LagrangeDragPlugin, LinkGrab};
 }

@@ -14,6 +14,7 @@ use lagrange::simulate::Integrator;
 
 use crate::clock::{StepThisRun, stepping, tick};
 use crate::contacts::write_contacts;
+use crate::drag::apply_link_drags;
 use crate::guard::report_failures;
 use crate::interpolation::{Interpolation, interpolate_links};
 use crate::joints::{apply_joint_drives, report_joint_limits, write_joint_components};
@@ -24,8 +25,8 @@ use crate::writeback::{write_joint_states, write_link_transforms};
 use crate::{
     Actuators, BodyMass, BuiltinRobot, Collider, DynamicBody, Ground, JointCommand, JointDrive, JointEffort,
     JointLimitReached, JointPosition, JointState, JointVelocity, LagrangeClock, LagrangeSystems, LagrangeWorld,
-    MotorCurrent, NoInterpolation, PlaceOnFloor, Robot, RobotAsset, RobotAssetLoader, RobotContacts, RobotDiverged,
-    RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed, RobotSpawned, StaticBody,
+    LinkDrag, MotorCurrent, NoInterpolation, PlaceOnFloor, Robot, RobotAsset, RobotAssetLoader, RobotContacts,
+    RobotDiverged, RobotJoint, RobotJoints, RobotLink, RobotRoot, RobotSpawnFailed, RobotSpawned, StaticBody,
 };
 
 /// Simulates robots with Lagrange in a Bevy app.
@@ -169,6 +170,7 @@ impl Plugin for LagrangePlugin {
             .register_type::<Ground>()
             .register_type::<NoInterpolation>()
             .register_type::<PlaceOnFloor>()
+            .register_type::<LinkDrag>()
             .register_type::<LagrangeSettings>()
             .register_type::<LagrangeClock>();
         app.init_asset::<RobotAsset>()
@@ -192,7 +194,7 @@ impl Plugin for LagrangePlugin {
             .add_systems(
                 self.schedule,
                 (
-                    (resolve_builtins, spawn_robots, sync_world, apply_inputs, apply_joint_drives)
+                    (resolve_builtins, spawn_robots, sync_world, apply_inputs, apply_joint_drives, apply_link_drags)
                         .chain()
                         .in_set(LagrangeSystems::Prepare),
                     (tick, (step_robots, report_failures).chain().run_if(stepping))

@@ -9,7 +9,8 @@ use bevy::ecs::schedule::SystemSet;
 #[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum LagrangeSystems {
     /// Spawns robots whose asset has loaded (their link entities and visuals), then
-    /// applies changed [`crate::JointCommand`]s and teleports from [`crate::JointState`].
+    /// applies changed [`crate::JointCommand`]s, teleports from [`crate::JointState`]
+    /// and computes each [`crate::LinkDrag`]'s pull.
     Prepare,
     /// Advances every robot by one fixed step (in parallel), then reports the robots
     /// that diverged ([`crate::RobotDiverged`]).

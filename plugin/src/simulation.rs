@@ -12,8 +12,10 @@ use lagrange::simulate::{Command, Controller, Gains, Integrator, SimError, SimSt
 use lagrange::{Data, Force, Model, Transform};
 use lagrange_rapier::contact::RobotDetector;
 use lagrange_rapier::world::World;
+use nalgebra::Vector3;
 
 use crate::RobotAsset;
+use crate::drag::{DragPull, LinkDrag};
 
 /// One robot's [`Simulator`] and [`SimState`], added by the plugin when the robot
 /// spawns; the systems step it. Read it for everything [`crate::JointState`] and
@@ -38,6 +40,8 @@ pub struct RobotSimulation {
     /// Settings kept to rebuild the simulator when the step or the integrator changes.
     controller: Option<(Controller, Vec<Gains>)>,
     wrenches: Vec<(usize, Force)>,
+    /// The pull of the robot's [`LinkDrag`] for the current step, if it has one.
+    pull: Option<DragPull>,
     failure: Option<Failure>,
     steps: u64,
     /// The robot's collision shapes and contact detection, for stepping in a world
@@ -82,6 +86,7 @@ impl RobotSimulation {
             data,
             controller: None,
             wrenches: Vec::new(),
+            pull: None,
             failure: None,
             steps: 0,
             detector,
@@ -163,10 +168,39 @@ impl RobotSimulation {
         self.wrenches.push((frame, wrench));
     }
 
-    /// Removes every external wrench.
+    /// Removes every external wrench (a [`LinkDrag`]'s pull stays).
     pub fn clear_external_wrenches(&mut self) {
-        self.simulator.clear_external_wrenches();
         self.wrenches.clear();
+        load_wrenches(&mut self.simulator, &self.wrenches, self.pull.as_ref(), &self.data);
+    }
+
+    /// What the robot's [`LinkDrag`] applied in the last fixed step (`None` without one).
+    pub fn drag_pull(&self) -> Option<&DragPull> {
+        self.pull.as_ref()
+    }
+
+    /// The pull of `drag` towards `target` [m, model frame] at the current state
+    /// (`None` for the base or a body the model does not have).
+    pub(crate) fn spring_pull(&mut self, drag: &LinkDrag, target: Vector3<f64>) -> Option<DragPull> {
+        let body = drag.body;
+        if body == 0 || body >= self.model().n_bodies() {
+            return None;
+        }
+        let r = drag.point_in_body;
+        let point = self.data.x_world_body[body].transform_point(&Vector3::new(r.x, r.y, r.z));
+        lagrange::point_jacobian(self.simulator.model(), &mut self.data, body, &point);
+        let velocity = self.data.jacobian.fixed_rows::<3>(0) * &self.state.qd;
+        let force = drag.stiffness * (target - point) - drag.damping * velocity;
+        Some(DragPull { body, point, target, force })
+    }
+
+    /// Replaces the drag's pull (for the coming step) with `pull`.
+    pub(crate) fn set_drag_pull(&mut self, pull: Option<DragPull>) {
+        if pull.is_none() && self.pull.is_none() {
+            return;
+        }
+        self.pull = pull;
+        load_wrenches(&mut self.simulator, &self.wrenches, self.pull.as_ref(), &self.data);
     }
 
     /// Wall time its last fixed step took (its core steps, contacts included; zero for a
@@ -339,11 +373,26 @@ impl RobotSimulation {
         if let Some((controller, gains)) = &self.controller {
             simulator.set_controller(*controller, gains)?;
         }
-        for (frame, wrench) in &self.wrenches {
-            simulator.add_external_wrench(*frame, *wrench);
-        }
+        load_wrenches(&mut simulator, &self.wrenches, self.pull.as_ref(), &self.data);
         self.simulator = simulator;
         Ok(())
+    }
+}
+
+/// Gives `simulator` exactly the constant `wrenches` (frame, wrench) and the drag's
+/// `pull`, as a wrench on its body at the poses in `data`.
+fn load_wrenches(simulator: &mut Simulator, wrenches: &[(usize, Force)], pull: Option<&DragPull>, data: &Data) {
+    simulator.clear_external_wrenches();
+    for (frame, wrench) in wrenches {
+        simulator.add_external_wrench(*frame, *wrench);
+    }
+    if let Some(pull) = pull {
+        // The force at the point, as a force and a moment about the body's origin in
+        // the body's axes.
+        let x = &data.x_world_body[pull.body];
+        let force = x.rotation.transpose() * pull.force;
+        let lever = x.rotation.transpose() * (pull.point - x.translation);
+        simulator.add_body_wrench(pull.body, Force::new(force, lever.cross(&force)));
     }
 }
 

@@ -360,7 +360,19 @@ impl Simulator {
     /// When `frame` is not a frame index of the model (`model().frames()`).
     pub fn add_external_wrench(&mut self, frame: usize, wrench: Force) {
         let f = &self.config.model.frames()[frame];
-        self.config.external[f.body] += f.x_body_frame.act_force(&wrench);
+        let on_body = f.x_body_frame.act_force(&wrench);
+        self.add_body_wrench(f.body, on_body);
+    }
+
+    /// Applies a constant wrench on body `body` (`0..model().n_bodies()`; 0 is the
+    /// world, on which a wrench does nothing): force \[N\] and moment about the body's
+    /// origin [N m], in the body's axes, as the environment applies it on the robot.
+    /// Wrenches on the same body add up.
+    ///
+    /// # Panics
+    /// When `body` is not a body index of the model.
+    pub fn add_body_wrench(&mut self, body: usize, wrench: Force) {
+        self.config.external[body] += wrench;
         self.config.has_external = true;
     }
 

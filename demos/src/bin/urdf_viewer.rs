@@ -10,9 +10,11 @@
 
 use std::path::PathBuf;
 
+use bevy::math::DVec3;
 use bevy::prelude::*;
 use bevy_lagrange::{
-    JointCommand, JointState, LagrangeGizmos, LagrangePlugin, Robot, RobotAsset, RobotSimulation, robot_bounds,
+    JointCommand, JointState, LagrangeDragPlugin, LagrangeGizmos, LagrangePlugin, LinkDrag, Robot, RobotAsset,
+    RobotSimulation, robot_bounds,
 };
 use clap::Parser;
 use lagrange::simulate::Command;
@@ -61,8 +63,26 @@ struct Cli {
     /// default) or `independent` (as free joints, Pinocchio's reading).
     #[arg(long, value_enum, default_value_t = Mimic::Coupled)]
     mimic: Mimic,
+    /// Pull link LINK's centre of mass towards the point X,Y,Z [m, Bevy's world: y up]
+    /// from the start, with the spring of a mouse drag (as if the user held it there;
+    /// the render check's picture of a drag).
+    #[arg(long, value_name = "LINK:X,Y,Z", value_parser = drag_arg, allow_hyphen_values = true)]
+    drag: Option<(String, Vec3)>,
     #[command(flatten)]
     harness: HarnessArgs,
+}
+
+/// `LINK:X,Y,Z` → (LINK, the point).
+fn drag_arg(text: &str) -> Result<(String, Vec3), String> {
+    let (link, point) = text.rsplit_once(':').ok_or("expected LINK:X,Y,Z, a link name and a point")?;
+    let xyz: Vec<f32> = point
+        .split(',')
+        .map(|v| v.trim().parse::<f32>().map_err(|_| format!("`{v}` is not a number; expected LINK:X,Y,Z")))
+        .collect::<Result<_, _>>()?;
+    match xyz[..] {
+        [x, y, z] if !link.is_empty() => Ok((link.to_string(), Vec3::new(x, y, z))),
+        _ => Err(format!("`{text}`: expected LINK:X,Y,Z, a link name and three numbers")),
+    }
 }
 
 /// `--mimic`.
@@ -151,6 +171,30 @@ fn main() -> AppExit {
         }
         asset.description.initial_q = DVector::from_column_slice(q);
     }
+    let drag = match &cli.drag {
+        None => None,
+        Some((link, target)) => {
+            let model = asset.model();
+            let Some(body) = (1..model.n_bodies()).find(|&b| model.body_name(b) == link) else {
+                let names: Vec<&str> = (1..model.n_bodies()).map(|b| model.body_name(b)).collect();
+                eprintln!(
+                    "error: --drag: {} has no moving link `{link}`; its links: {}",
+                    cli.path.display(),
+                    names.join(", ")
+                );
+                return AppExit::error();
+            };
+            let com = model.inertia(body).com();
+            let point = DVec3::new(com.x, com.y, com.z);
+            Some(LinkDrag::critically_damped(
+                body,
+                point,
+                *target,
+                model.total_mass(),
+                LagrangeDragPlugin::default().frequency,
+            ))
+        }
+    };
     let bounds = robot_bounds(&asset, &asset.description.initial_q);
     let lift = mounting_height(asset.model(), bounds);
     let (focus, radius) = framing(&asset, bounds);
@@ -194,6 +238,9 @@ fn main() -> AppExit {
     ));
     if let Some(wave) = wave {
         robot.insert(wave);
+    }
+    if let Some(drag) = drag {
+        robot.insert(drag);
     }
     app.insert_resource(variants)
         .insert_resource(switches)

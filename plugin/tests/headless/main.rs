@@ -7,6 +7,7 @@ mod common;
 #[cfg(feature = "render")]
 mod debug;
 mod diagnostics;
+mod drag;
 mod interpolation;
 mod joints;
 mod loader;
@@ -14,4 +15,5 @@ mod matches_core;
 mod nan_guard;
 mod placement;
 mod reflect;
+mod scene;
 mod world;

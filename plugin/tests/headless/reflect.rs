@@ -50,6 +50,7 @@ fn public_components_and_resources_are_registered_for_reflection() {
         TypeId::of::<Collider>(),
         TypeId::of::<NoInterpolation>(),
         TypeId::of::<PlaceOnFloor>(),
+        TypeId::of::<LinkDrag>(),
     ];
     for id in components {
         let registration = registry.get(id).unwrap_or_else(|| panic!("{id:?} is not registered"));
@@ -59,4 +60,14 @@ fn public_components_and_resources_are_registered_for_reflection() {
         let registration = registry.get(id).unwrap_or_else(|| panic!("{id:?} is not registered"));
         assert!(registration.data::<ReflectResource>().is_some(), "{}", registration.type_info().type_path());
     }
+}
+
+#[cfg(feature = "picking")]
+#[test]
+fn the_drag_plugins_resource_is_registered_for_reflection() {
+    let app =
+        crate::common::app_with(&crate::common::assets(), (LagrangePlugin::new(), LagrangeDragPlugin::default()), 1e-3);
+    let registry = app.world().resource::<AppTypeRegistry>().read();
+    let registration = registry.get(TypeId::of::<LinkGrab>()).expect("LinkGrab is registered");
+    assert!(registration.data::<ReflectResource>().is_some());
 }
