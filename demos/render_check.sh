@@ -20,8 +20,10 @@ fi
 docs=false
 [ "${1:-}" = "--docs" ] && docs=true
 out=target/render_check
-early=${RENDER_CHECK_EARLY:-20}
-late=${RENDER_CHECK_LATE:-80}
+# Frames 10 and 40 (a sixth and two thirds of a second of simulated time): enough for
+# every robot to move, and half the wall time of 20 and 80 under llvmpipe.
+early=${RENDER_CHECK_EARLY:-10}
+late=${RENDER_CHECK_LATE:-40}
 samples=../shared/cad_samples
 export WGPU_BACKEND=vulkan
 mkdir -p "$out"
@@ -78,7 +80,7 @@ render urdf_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6
 render robot_toml_rr_arm urdf_viewer assets/rr_arm.robot.toml --wave
 # A drag in progress: the free UR5's forearm pulled up and aside by the mouse's spring
 # (the orange line), as if the user held it there.
-render drag_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --free --drag forearm_link:0.6,1.3,0.4
+render drag_ur5 urdf_viewer assets/ur5/ur5_robot.urdf --free --drag forearm_link:-0.2,0.9,0.5
 # CAD exports kept in the repository, their loops closed and shown: a Simscape 2G
 # parallel wrist (two loop closures) and the Simscape 1G iCub legs (a knee closure;
 # left-leg inertias repaired from their right twins), free under their tool's gravity;
@@ -132,7 +134,7 @@ if $docs; then
     "$bin/gallery" --frames 150 --screenshot docs/gallery.png > /dev/null 2>&1 || fail "docs/gallery.png"
     "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --wave --q 0,-1.2,1.4,-1.6,-1.57,0 --frames 90 --screenshot docs/urdf_viewer_ur5.png > /dev/null 2>&1 || fail "docs/urdf_viewer_ur5.png"
     "$bin/rapier_side_by_side" --frames 150 --screenshot docs/rapier_side_by_side.png > /dev/null 2>&1 || fail "docs/rapier_side_by_side.png"
-    "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --free --drag forearm_link:0.6,1.3,0.4 --frames 90 --screenshot docs/urdf_viewer_drag.png > /dev/null 2>&1 || fail "docs/urdf_viewer_drag.png"
+    "$bin/urdf_viewer" assets/ur5/ur5_robot.urdf --free --drag forearm_link:-0.2,0.9,0.5 --frames 90 --no-panel --screenshot docs/urdf_viewer_drag.png > /dev/null 2>&1 || fail "docs/urdf_viewer_drag.png"
     "$bin/urdf_viewer" assets/fourbar/fourbar.xml --free --frames 60 --screenshot docs/urdf_viewer_fourbar.png > /dev/null 2>&1 || fail "docs/urdf_viewer_fourbar.png"
     "$bin/urdf_viewer" assets/cad_samples/sm2g_v2_icub_wrist_creo/IC_021_G_207_MECH.xml --free --frames 60 --screenshot docs/urdf_viewer_icub_wrist.png > /dev/null 2>&1 || fail "docs/urdf_viewer_icub_wrist.png"
     for demo in quadruped push ragdoll; do
