@@ -1,9 +1,12 @@
 //! A spring that pulls a point of a link towards a target: what dragging a link with
-//! the mouse applies ([`crate::LagrangeDragPlugin`]), and what a game can apply itself.
+//! the mouse applies (`LagrangeDragPlugin`, feature `picking`), and what a game can
+//! apply itself.
 
+use bevy::ecs::change_detection::{DetectChanges, Ref};
 use bevy::ecs::component::Component;
 use bevy::ecs::reflect::ReflectComponent;
 use bevy::ecs::system::Query;
+use bevy::log::warn;
 use bevy::math::{DVec3, Vec3};
 use bevy::reflect::Reflect;
 use bevy::transform::components::GlobalTransform;
@@ -62,15 +65,27 @@ pub struct DragPull {
 
 /// Gives each spawned robot the pull of its [`LinkDrag`] (or none, once it is
 /// removed), computed from its state at the start of this step.
+/// A drag on a body the robot cannot be pulled by (the base, or past its last body) is
+/// logged when it is added or changed, and pulls nothing.
 pub(crate) fn apply_link_drags(
     roots: Query<(&RobotRoot, &GlobalTransform)>,
-    mut robots: Query<(&mut RobotSimulation, Option<&LinkDrag>)>,
+    mut robots: Query<(&mut RobotSimulation, Option<Ref<LinkDrag>>)>,
 ) {
     for (root, root_global) in &roots {
         let Ok((mut sim, drag)) = robots.get_mut(root.robot) else { continue };
         let pull = drag.and_then(|drag| {
             let target = root_global.affine().inverse().transform_point3(drag.target).as_dvec3();
-            sim.spring_pull(drag, Vector3::new(target.x, target.y, target.z))
+            let pull = sim.spring_pull(&drag, Vector3::new(target.x, target.y, target.z));
+            if pull.is_none() && drag.is_changed() {
+                warn!(
+                    "robot `{}` ({}): LinkDrag on body {} ignored: it can pull bodies 1 to {}",
+                    sim.model().name(),
+                    root.robot,
+                    drag.body,
+                    sim.model().n_bodies() - 1
+                );
+            }
+            pull
         });
         sim.set_drag_pull(pull);
     }

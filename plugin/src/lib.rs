@@ -26,7 +26,7 @@
 //!   or primitives and their material colours; robots without visuals (the built-ins)
 //!   get rods and balls.
 //! - A [`LinkDrag`] on a robot pulls a point of one link towards a target with a
-//!   spring (the joints feel Jᵀ F); [`LagrangeDragPlugin`] (feature `picking`) does it
+//!   spring (the joints feel Jᵀ F); `LagrangeDragPlugin` (feature `picking`) does it
 //!   with the mouse, as MuJoCo's viewer perturbs a body.
 //! - The NaN guard: a robot whose state turns NaN or infinite keeps its last finite
 //!   state, stops, is logged (`NaN or infinity found in robot … joint …`) and reported

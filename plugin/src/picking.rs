@@ -14,7 +14,6 @@ use bevy::math::primitives::InfinitePlane3d;
 use bevy::picking::events::{Drag, DragEnd, DragStart, Pointer};
 use bevy::picking::pointer::PointerButton;
 use bevy::reflect::Reflect;
-use bevy::reflect::std_traits::ReflectDefault;
 use bevy::transform::components::GlobalTransform;
 
 use crate::{LinkDrag, RobotLink, RobotSimulation};
@@ -42,8 +41,8 @@ impl Default for LagrangeDragPlugin {
 }
 
 /// The link being dragged with the mouse, if any ([`LagrangeDragPlugin`]).
-#[derive(Resource, Reflect, Clone, Copy, Debug, Default, PartialEq)]
-#[reflect(Resource, Debug, PartialEq, Clone, Default)]
+#[derive(Resource, Reflect, Clone, Copy, Debug, PartialEq)]
+#[reflect(Resource, Debug, PartialEq, Clone)]
 pub struct LinkGrab {
     held: Option<Held>,
     /// \[rad/s\] The spring's natural frequency (from the plugin).

@@ -40,8 +40,9 @@ pub struct RobotSimulation {
     /// Settings kept to rebuild the simulator when the step or the integrator changes.
     controller: Option<(Controller, Vec<Gains>)>,
     wrenches: Vec<(usize, Force)>,
-    /// The pull of the robot's [`LinkDrag`] for the current step, if it has one.
-    pull: Option<DragPull>,
+    /// The pull of the robot's [`LinkDrag`] for the current step, if it has one, and
+    /// the same force as a wrench on its body (body axes, about the body's origin).
+    pull: Option<(DragPull, Force)>,
     failure: Option<Failure>,
     steps: u64,
     /// The robot's collision shapes and contact detection, for stepping in a world
@@ -171,36 +172,42 @@ impl RobotSimulation {
     /// Removes every external wrench (a [`LinkDrag`]'s pull stays).
     pub fn clear_external_wrenches(&mut self) {
         self.wrenches.clear();
-        load_wrenches(&mut self.simulator, &self.wrenches, self.pull.as_ref(), &self.data);
+        load_wrenches(&mut self.simulator, &self.wrenches, self.pull.as_ref());
     }
 
     /// What the robot's [`LinkDrag`] applied in the last fixed step (`None` without one).
     pub fn drag_pull(&self) -> Option<&DragPull> {
-        self.pull.as_ref()
+        self.pull.as_ref().map(|(pull, _)| pull)
     }
 
-    /// The pull of `drag` towards `target` [m, model frame] at the current state
-    /// (`None` for the base or a body the model does not have).
-    pub(crate) fn spring_pull(&mut self, drag: &LinkDrag, target: Vector3<f64>) -> Option<DragPull> {
+    /// The pull of `drag` towards `target` [m, model frame] at the current state, and
+    /// that force as a wrench on the dragged body (body axes, about its origin); `None`
+    /// for the base or a body the model does not have.
+    pub(crate) fn spring_pull(&mut self, drag: &LinkDrag, target: Vector3<f64>) -> Option<(DragPull, Force)> {
         let body = drag.body;
         if body == 0 || body >= self.model().n_bodies() {
             return None;
         }
         let r = drag.point_in_body;
-        let point = self.data.x_world_body[body].transform_point(&Vector3::new(r.x, r.y, r.z));
+        let lever = Vector3::new(r.x, r.y, r.z);
+        let x = &self.data.x_world_body[body];
+        let point = x.transform_point(&lever);
+        let rotation_body_world = x.rotation.transpose();
         lagrange::point_jacobian(self.simulator.model(), &mut self.data, body, &point);
         let velocity = self.data.jacobian.fixed_rows::<3>(0) * &self.state.qd;
         let force = drag.stiffness * (target - point) - drag.damping * velocity;
-        Some(DragPull { body, point, target, force })
+        let force_in_body = rotation_body_world * force;
+        Some((DragPull { body, point, target, force }, Force::new(force_in_body, lever.cross(&force_in_body))))
     }
 
-    /// Replaces the drag's pull (for the coming step) with `pull`.
-    pub(crate) fn set_drag_pull(&mut self, pull: Option<DragPull>) {
+    /// Replaces the drag's pull (for the coming step) with `pull` (from
+    /// [`Self::spring_pull`]).
+    pub(crate) fn set_drag_pull(&mut self, pull: Option<(DragPull, Force)>) {
         if pull.is_none() && self.pull.is_none() {
             return;
         }
         self.pull = pull;
-        load_wrenches(&mut self.simulator, &self.wrenches, self.pull.as_ref(), &self.data);
+        load_wrenches(&mut self.simulator, &self.wrenches, self.pull.as_ref());
     }
 
     /// Wall time its last fixed step took (its core steps, contacts included; zero for a
@@ -373,26 +380,21 @@ impl RobotSimulation {
         if let Some((controller, gains)) = &self.controller {
             simulator.set_controller(*controller, gains)?;
         }
-        load_wrenches(&mut simulator, &self.wrenches, self.pull.as_ref(), &self.data);
+        load_wrenches(&mut simulator, &self.wrenches, self.pull.as_ref());
         self.simulator = simulator;
         Ok(())
     }
 }
 
 /// Gives `simulator` exactly the constant `wrenches` (frame, wrench) and the drag's
-/// `pull`, as a wrench on its body at the poses in `data`.
-fn load_wrenches(simulator: &mut Simulator, wrenches: &[(usize, Force)], pull: Option<&DragPull>, data: &Data) {
+/// `pull` (its wrench on its body).
+fn load_wrenches(simulator: &mut Simulator, wrenches: &[(usize, Force)], pull: Option<&(DragPull, Force)>) {
     simulator.clear_external_wrenches();
     for (frame, wrench) in wrenches {
         simulator.add_external_wrench(*frame, *wrench);
     }
-    if let Some(pull) = pull {
-        // The force at the point, as a force and a moment about the body's origin in
-        // the body's axes.
-        let x = &data.x_world_body[pull.body];
-        let force = x.rotation.transpose() * pull.force;
-        let lever = x.rotation.transpose() * (pull.point - x.translation);
-        simulator.add_body_wrench(pull.body, Force::new(force, lever.cross(&force)));
+    if let Some((pull, wrench)) = pull {
+        simulator.add_body_wrench(pull.body, *wrench);
     }
 }
 

@@ -112,6 +112,18 @@ fn removing_the_drag_lets_go() {
     assert_eq!(plugin.qd, state.qd, "no force left: the same step as the core's, bit for bit");
 }
 
+#[test]
+fn a_drag_on_the_base_or_past_the_last_body_pulls_nothing() {
+    let mut app = ur5_app();
+    let robot = paused_ur5(&mut app);
+    for body in [0, 99] {
+        let drag = LinkDrag { body, point_in_body: POINT, target: Vec3::ONE, stiffness: 500.0, damping: 0.0 };
+        app.world_mut().entity_mut(robot).insert(drag);
+        app.update();
+        assert!(app.world().get::<RobotSimulation>(robot).unwrap().drag_pull().is_none(), "body {body}");
+    }
+}
+
 /// The mouse path (the `picking` feature).
 #[cfg(feature = "picking")]
 mod mouse {
